@@ -1,0 +1,55 @@
+"""The data contract (SPEC "Outputs"): column order of the tidy CSVs and safe writers.
+
+profiles.csv    one row per (source, t, y):  source, t, y, f_L, v_x, phi, P, tau, I, gammadot
+timeseries.csv  one row per (source, t):     source, t, ycom_L, ycom_S, v_avg
+
+A column a source cannot provide is left empty (NaN), never invented. Files are
+written to a temporary name and renamed, so a failed job never leaves a file
+that looks complete.
+"""
+from __future__ import annotations
+
+import json
+import os
+from pathlib import Path
+from typing import Any, Mapping
+
+import pandas as pd
+
+PROFILE_COLUMNS = ("source", "t", "y", "f_L", "v_x", "phi", "P", "tau", "I", "gammadot")
+TIMESERIES_COLUMNS = ("source", "t", "ycom_L", "ycom_S", "v_avg")
+SOURCES = ("dem", "continuum")
+
+
+def _conform(frame: pd.DataFrame, columns: tuple[str, ...], what: str) -> pd.DataFrame:
+    unknown = set(frame.columns) - set(columns)
+    if unknown:
+        raise ValueError(f"{what}: columns {sorted(unknown)} are not in the data contract {columns}")
+    if "source" not in frame or not frame["source"].isin(SOURCES).all():
+        raise ValueError(f"{what}: column 'source' must be one of {SOURCES}")
+    return frame.reindex(columns=list(columns))
+
+
+def _replace_atomically(path: Path, write) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
+    try:
+        write(tmp)
+        os.replace(tmp, path)
+    finally:
+        tmp.unlink(missing_ok=True)
+
+
+def write_profiles(frame: pd.DataFrame, path: str | Path) -> None:
+    frame = _conform(frame, PROFILE_COLUMNS, "profiles")
+    _replace_atomically(Path(path), lambda tmp: frame.to_csv(tmp, index=False, float_format="%.8g"))
+
+
+def write_timeseries(frame: pd.DataFrame, path: str | Path) -> None:
+    frame = _conform(frame, TIMESERIES_COLUMNS, "timeseries")
+    _replace_atomically(Path(path), lambda tmp: frame.to_csv(tmp, index=False, float_format="%.8g"))
+
+
+def write_run_json(record: Mapping[str, Any], path: str | Path) -> None:
+    text = json.dumps(record, indent=2, sort_keys=True, default=str)
+    _replace_atomically(Path(path), lambda tmp: tmp.write_text(text + "\n"))
