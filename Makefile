@@ -1,0 +1,23 @@
+# The two commands of the README: `make run` (the default pipeline) and `make test`.
+VENV ?= .venv
+PY := $(VENV)/bin/python
+CORES ?= 2
+
+.PHONY: run test report
+
+$(VENV)/.installed: requirements.txt pyproject.toml
+	python3 -m venv $(VENV)
+	$(PY) -m pip install --quiet --upgrade pip
+	$(PY) -m pip install --quiet -r requirements.txt
+	$(PY) -m pip install --quiet --no-deps -e .
+	touch $@
+
+run: $(VENV)/.installed
+	$(VENV)/bin/snakemake --cores $(CORES)
+
+report: $(VENV)/.installed
+	$(VENV)/bin/snakemake --cores $(CORES) --report results/report/snakemake_report.html
+
+test: $(VENV)/.installed
+	$(PY) -m pytest
+

@@ -1,0 +1,7 @@
+# The paper's scenes in reduced boxes: each DEM run under an hour on 2 cores.
+scenes:
+  - workflow/scenes/paper/reduced/*.yaml
+results: results
+one_way: true
+figure_times: 5
+dem: {threads: 1, mpi: 2, mem_mb: 2000, runtime_min: 120}

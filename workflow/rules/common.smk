@@ -1,0 +1,127 @@
+# Helpers shared by every stage: the configuration, the scene table and input functions.
+import glob
+import sys
+from pathlib import Path
+
+import yaml
+from snakemake.exceptions import WorkflowError
+from snakemake.utils import validate
+
+REPO = Path(workflow.basedir)
+# The jobs import continuum and lammps_inputs as installed (`pip install -e .`, README);
+# parsing the workflow needs only the scene loader, taken from this checkout.
+sys.path.insert(0, str(REPO))
+from continuum.scene import SceneError, load_scene  # noqa: E402
+
+validate(config, REPO / "workflow/schemas/config.schema.yaml")
+RESULTS = config["results"]
+SCENE_SCHEMA = REPO / "workflow/schemas/scene.schema.yaml"
+
+
+def _scene_paths(patterns):
+    paths = []
+    for pattern in patterns:
+        matched = sorted(glob.glob(str(REPO / pattern)))
+        if not matched:
+            raise WorkflowError(f"config 'scenes': pattern {pattern!r} matches no scene file")
+        paths.extend(Path(p) for p in matched)
+    return paths
+
+
+def _load_scenes(patterns):
+    """Validate every scene (schema, then ranges) before any job starts."""
+    table = {}
+    for path in _scene_paths(patterns):
+        raw = yaml.safe_load(path.read_text())
+        try:
+            validate(raw, SCENE_SCHEMA, set_default=False)
+            scene = load_scene(path)
+        except (WorkflowError, SceneError) as error:
+            raise WorkflowError(f"invalid scene {path.relative_to(REPO)}: {error}")
+        if scene.name in table:
+            raise WorkflowError(
+                f"scene name {scene.name!r} is used by both {table[scene.name]['path']} and {path}"
+            )
+        table[scene.name] = {
+            "path": str(path),
+            "dem": scene.dem is not None,
+            "continuum": scene.continuum is not None,
+            "monodisperse": scene.monodisperse,
+        }
+        if not (table[scene.name]["dem"] or table[scene.name]["continuum"]):
+            raise WorkflowError(f"scene {scene.name!r}: has neither 'dem' nor 'continuum'; nothing to run")
+    return table
+
+
+SCENES = _load_scenes(config["scenes"])
+DEM_SCENES = [name for name, s in SCENES.items() if s["dem"]]
+CONTINUUM_SCENES = [name for name, s in SCENES.items() if s["continuum"]]
+# One-way coupling (velocity from DEM) only where there is DEM and a segregation equation.
+ONE_WAY_SCENES = [
+    name
+    for name in CONTINUUM_SCENES
+    if config["one_way"] and SCENES[name]["dem"] and not SCENES[name]["monodisperse"]
+]
+FIGURES = ["f_L_profiles", "v_x_profiles", "ycom", "v_avg", "I_tau_profiles"]
+
+
+def _alternatives(names):
+    return "|".join(sorted(names)) if names else "(?!x)x"
+
+
+wildcard_constraints:
+    scene=_alternatives(SCENES),
+
+
+def scene_file(wildcards):
+    return SCENES[wildcards.scene]["path"]
+
+
+def scene_dir(wildcards):
+    return f"{RESULTS}/{wildcards.scene}"
+
+
+def sources_of(scene):
+    """The model outputs a scene has: some of dem, continuum, continuum_oneway."""
+    sources = []
+    if SCENES[scene]["dem"]:
+        sources.append("dem")
+    if SCENES[scene]["continuum"]:
+        sources.append("continuum")
+    if scene in ONE_WAY_SCENES:
+        sources.append("continuum_oneway")
+    return sources
+
+
+def comparison_inputs(wildcards):
+    """Contract files and run records of every source of a scene, by name."""
+    files = {}
+    for source in sources_of(wildcards.scene):
+        for part in ("profiles.csv", "timeseries.csv", "run.json"):
+            files[f"{source}_{part.split('.')[0]}"] = f"{RESULTS}/{wildcards.scene}/{source}/{part}"
+    for rule_name, source in (("dem_run", "dem"), ("continuum_run", "continuum")):
+        if source in sources_of(wildcards.scene):
+            files[f"{source}_benchmark"] = f"{RESULTS}/{wildcards.scene}/benchmarks/{rule_name}.tsv"
+    return files
+
+
+def dem_inputs_for_continuum(wildcards):
+    """DEM files the continuum scene is prepared from (none for a continuum-only scene)."""
+    if not SCENES[wildcards.scene]["dem"]:
+        return {}
+    return {
+        "dem_profiles": f"{RESULTS}/{wildcards.scene}/dem/profiles.csv",
+        "dem_run": f"{RESULTS}/{wildcards.scene}/dem/run.json",
+    }
+
+
+def final_outputs():
+    per_scene = expand(f"{RESULTS}/{{scene}}/comparison/metrics.csv", scene=SCENES)
+    per_scene += expand(f"{RESULTS}/{{scene}}/figures/{{figure}}.png", scene=SCENES, figure=FIGURES)
+    spanning = [
+        f"{RESULTS}/report/metrics.csv",
+        f"{RESULTS}/report/error_vs_runtime.csv",
+        f"{RESULTS}/report/error_vs_runtime.png",
+        f"{RESULTS}/report/report.html",
+    ]
+    return per_scene + spanning

@@ -1,0 +1,56 @@
+# Continuum stage: the scene the model runs (initial profile and amount of material from DEM
+# where the scene has DEM), then the solver, two-way coupled and, on DEM scenes, one-way.
+
+
+rule continuum_scene:
+    input:
+        unpack(dem_inputs_for_continuum),
+        scene=scene_file,
+    output:
+        scene=f"{RESULTS}/{{scene}}/continuum/scene.yaml",
+        initial=f"{RESULTS}/{{scene}}/continuum/initial_fit.csv",
+    log:
+        f"{RESULTS}/{{scene}}/logs/continuum_scene.log",
+    conda:
+        "../../envs/continuum.yaml"
+    script:
+        "../scripts/continuum_scene.py"
+
+
+rule continuum_oneway_scene:
+    input:
+        scene=rules.continuum_scene.output.scene,
+        dem_profiles=rules.dem_bin.output.profiles,
+    output:
+        scene=f"{RESULTS}/{{scene}}/continuum_oneway/scene.yaml",
+    log:
+        f"{RESULTS}/{{scene}}/logs/continuum_oneway_scene.log",
+    conda:
+        "../../envs/continuum.yaml"
+    script:
+        "../scripts/oneway_scene.py"
+
+
+rule continuum_run:
+    input:
+        scene=f"{RESULTS}/{{scene}}/{{model}}/scene.yaml",
+    output:
+        profiles=f"{RESULTS}/{{scene}}/{{model}}/profiles.csv",
+        timeseries=f"{RESULTS}/{{scene}}/{{model}}/timeseries.csv",
+        run=f"{RESULTS}/{{scene}}/{{model}}/run.json",
+    params:
+        out=lambda wildcards: f"{scene_dir(wildcards)}/{wildcards.model}",
+    wildcard_constraints:
+        model="continuum|continuum_oneway",
+    log:
+        f"{RESULTS}/{{scene}}/logs/{{model}}_run.log",
+    benchmark:
+        f"{RESULTS}/{{scene}}/benchmarks/{{model}}_run.tsv"
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=30,
+    conda:
+        "../../envs/continuum.yaml"
+    shell:
+        "python -m continuum {input.scene} --out {params.out} --quiet > {log} 2>&1"

@@ -1,0 +1,58 @@
+# DEM stage: generate the LAMMPS input, run it (resumable), bin its raw output into the contract CSVs.
+
+
+rule dem_generate:
+    input:
+        scene=scene_file,
+    output:
+        f"{RESULTS}/{{scene}}/dem/in.chute",
+    params:
+        out=lambda wildcards: f"{scene_dir(wildcards)}/dem",
+    log:
+        f"{RESULTS}/{{scene}}/logs/dem_generate.log",
+    conda:
+        "../../envs/dem.yaml"
+    shell:
+        "python -m lammps_inputs generate {input.scene} --out {params.out} > {log} 2>&1"
+
+
+rule dem_run:
+    input:
+        scene=scene_file,
+        lammps_input=rules.dem_generate.output[0],
+    output:
+        f"{RESULTS}/{{scene}}/dem/run.json",
+    params:
+        out=lambda wildcards: f"{scene_dir(wildcards)}/dem",
+    log:
+        f"{RESULTS}/{{scene}}/logs/dem_run.log",
+    benchmark:
+        f"{RESULTS}/{{scene}}/benchmarks/dem_run.tsv"
+    threads: config["dem"]["threads"] * config["dem"]["mpi"]
+    resources:
+        mem_mb=config["dem"]["mem_mb"],
+        runtime=config["dem"]["runtime_min"],
+        tasks=config["dem"]["mpi"],
+        cpus_per_task=config["dem"]["threads"],
+    conda:
+        "../../envs/dem.yaml"
+    shell:
+        # Restart files stay in the output folder, so a killed run resumes when rerun.
+        "python -m lammps_inputs run {input.scene} --out {params.out} --raw-only"
+        " --threads {resources.cpus_per_task} --mpi {resources.tasks} > {log} 2>&1"
+
+
+rule dem_bin:
+    input:
+        run=rules.dem_run.output[0],
+    output:
+        profiles=f"{RESULTS}/{{scene}}/dem/profiles.csv",
+        timeseries=f"{RESULTS}/{{scene}}/dem/timeseries.csv",
+    params:
+        out=lambda wildcards: f"{scene_dir(wildcards)}/dem",
+    log:
+        f"{RESULTS}/{{scene}}/logs/dem_bin.log",
+    conda:
+        "../../envs/dem.yaml"
+    shell:
+        "python -m lammps_inputs bin {params.out} > {log} 2>&1"

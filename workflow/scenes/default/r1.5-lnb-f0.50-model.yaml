@@ -1,0 +1,10 @@
+# The paper's reference case, model only (no DEM): r = 1.5, half large, LNB, 24 d, to t = 6000.
+name: r1.5-lnb-f0.50-model
+size_ratio: 1.5
+f_large: 0.5
+angle_deg: 25
+layer_height: 24
+initial: lnb
+t_end: 6000
+output_every: 20
+continuum: {cells: 200}

@@ -1,0 +1,13 @@
+# written by workflow/scripts/make_paper_scenes.py; edit there
+name: r3-lnb-f0.75-reduced
+size_ratio: 3.0
+f_large: 0.75
+angle_deg: 25
+layer_height: 36
+initial: lnb
+t_end: 1000
+output_every: 2
+continuum: {cells: 200}
+dem:
+  box: [12, 12]
+  seed: 1

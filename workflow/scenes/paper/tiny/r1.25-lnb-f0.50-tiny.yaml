@@ -1,0 +1,13 @@
+# written by workflow/scripts/make_paper_scenes.py; edit there
+name: r1.25-lnb-f0.50-tiny
+size_ratio: 1.25
+f_large: 0.5
+angle_deg: 25
+layer_height: 10
+initial: lnb
+t_end: 20
+output_every: 2
+continuum: {cells: 200}
+dem:
+  box: [6, 6]
+  seed: 1

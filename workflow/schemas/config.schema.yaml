@@ -1,0 +1,34 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: chute-seg pipeline configuration (workflow/config/*.yaml)
+type: object
+properties:
+  scenes:
+    description: scene YAML files or glob patterns, relative to the repository root
+    type: array
+    items: {type: string}
+    minItems: 1
+  results:
+    description: folder that receives every output (SPEC layout below it)
+    type: string
+    default: results
+  one_way:
+    description: also run the one-way coupled model (velocity prescribed from DEM) on DEM scenes
+    type: boolean
+    default: true
+  figure_times:
+    description: how many profile times each profile figure shows
+    type: integer
+    minimum: 2
+    maximum: 12
+    default: 5
+  dem:
+    type: object
+    properties:
+      threads: {type: integer, minimum: 1, default: 1, description: OpenMP threads per DEM run}
+      mpi: {type: integer, minimum: 1, default: 1, description: MPI ranks per DEM run}
+      mem_mb: {type: integer, minimum: 100, default: 1000}
+      runtime_min: {type: integer, minimum: 1, default: 240, description: cluster wall-time limit per DEM run}
+    default: {}
+    additionalProperties: false
+required: [scenes]
+additionalProperties: false

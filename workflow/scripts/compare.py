@@ -1,0 +1,142 @@
+"""Per-scene comparison of the continuum model against DEM (SPEC "Outputs": metrics.csv).
+
+Each row is one (model, quantity). The norms, all evaluated at the DEM output times (each a
+2-time-unit average, the model averaged the same way) and, for profiles, at the DEM bin
+centres inside the DEM layer (model interpolated linearly in y):
+- f_L_profile: RMS over (t, y) of f_L,model - f_L,DEM (f_L is already dimensionless);
+- v_x_profile: RMS over (t, y) of v_x,model - v_x,DEM, divided by the largest DEM v_x;
+- ycom_L, ycom_S: RMS over t of ycom,model - ycom,DEM, divided by the DEM layer height h;
+- v_avg: RMS over t of v_avg,model - v_avg,DEM, divided by the largest DEM v_avg.
+dem_noise is the DEM's own scatter in the same units: for each DEM series, the standard
+deviation of differences between successive windows divided by sqrt(2) (this is the noise
+of one window where the signal changes little from one window to the next), RMS-combined
+over bins for profiles. An error not well above dem_noise is not a real difference.
+Costs come from Snakemake's benchmark files (wall s and CPU s of the run rules).
+"""
+import json
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+MODELS = ("continuum", "continuum_oneway")
+QUANTITIES = ("f_L_profile", "v_x_profile", "ycom_L", "ycom_S", "v_avg")
+
+
+def successive_noise(values: np.ndarray) -> float:
+    """Noise of one sample from differences of neighbours in time (axis 0)."""
+    values = np.asarray(values, dtype=float)
+    if values.shape[0] < 3:
+        return float("nan")
+    diffs = np.diff(values, axis=0) / np.sqrt(2.0)
+    return float(np.sqrt(np.nanmean(diffs**2)))
+
+
+def layer_height(dem_profiles: pd.DataFrame) -> float:
+    """DEM layer height: top of the highest bin with f_L data, averaged over time."""
+    tops = dem_profiles.dropna(subset=["phi"]).groupby("t")["y"].max()
+    bin_width = np.median(np.diff(np.sort(dem_profiles["y"].unique())))
+    return float(tops.mean() + 0.5 * bin_width)
+
+
+def model_on_dem_grid(model: pd.DataFrame, dem: pd.DataFrame, column: str):
+    """Model column interpolated onto the DEM (t, y) points; DEM times without model output drop."""
+    model_times = np.sort(model["t"].unique())
+    dem_times = [t for t in np.sort(dem["t"].unique()) if np.isclose(model_times, t, atol=1e-6).any()]
+    rows_model, rows_dem = [], []
+    for t in dem_times:
+        m = model[np.isclose(model["t"], t, atol=1e-6)].sort_values("y")
+        d = dem[np.isclose(dem["t"], t, atol=1e-6)].dropna(subset=[column]).sort_values("y")
+        rows_model.append(np.interp(d["y"], m["y"], m[column], right=np.nan))
+        rows_dem.append(d[column].to_numpy())
+    width = min((len(r) for r in rows_dem), default=0)
+    return (np.array([r[:width] for r in rows_model]), np.array([r[:width] for r in rows_dem]))
+
+
+def series_on_dem_times(model: pd.DataFrame, dem: pd.DataFrame, column: str):
+    merged = pd.merge_asof(dem.sort_values("t")[["t", column]], model.sort_values("t")[["t", column]],
+                           on="t", suffixes=("_dem", "_model"), tolerance=1e-6, direction="nearest")
+    merged = merged.dropna()
+    return merged[f"{column}_model"].to_numpy(), merged[f"{column}_dem"].to_numpy()
+
+
+def rms(values) -> float:
+    values = np.asarray(values, dtype=float)
+    return float(np.sqrt(np.nanmean(values**2))) if np.isfinite(values).any() else float("nan")
+
+
+def errors(model_profiles, model_series, dem_profiles, dem_series, height):
+    """Error and DEM noise of each quantity, in the units of the module docstring."""
+    result = {}
+    for quantity, column in (("f_L_profile", "f_L"), ("v_x_profile", "v_x")):
+        m, d = model_on_dem_grid(model_profiles, dem_profiles, column)
+        scale = np.nanmax(np.abs(d)) if column == "v_x" and d.size else 1.0
+        result[quantity] = (rms((m - d) / scale), successive_noise(d / scale), int(np.isfinite(m - d).sum()))
+    for quantity, scale in (("ycom_L", height), ("ycom_S", height), ("v_avg", None)):
+        m, d = series_on_dem_times(model_series, dem_series, quantity)
+        scale = scale if scale is not None else (np.nanmax(np.abs(d)) if d.size else np.nan)
+        result[quantity] = (rms((m - d) / scale), successive_noise(d / scale), int(len(d)))
+    return result
+
+
+def benchmark_cost(path):
+    if path is None:
+        return float("nan"), float("nan")
+    table = pd.read_csv(path, sep="\t")
+    return float(table["s"].iloc[-1]), float(table["cpu_time"].iloc[-1])
+
+
+def cost_columns(files):
+    record = {}
+    dem_wall, dem_cpu = benchmark_cost(files.get("dem_benchmark"))
+    model_wall, model_cpu = benchmark_cost(files.get("continuum_benchmark"))
+    dem_run = json.loads(Path(files["dem_run"]).read_text()) if "dem_run" in files else {}
+    model_run = json.loads(Path(files["continuum_run"]).read_text()) if "continuum_run" in files else {}
+    record.update(
+        dem_wall_s=dem_wall, dem_cpu_s=dem_cpu,
+        dem_atoms=dem_run.get("n_small", 0) + dem_run.get("n_large", 0) if dem_run else np.nan,
+        dem_box="x".join(f"{v:g}" for v in dem_run["box"]) if dem_run.get("box") else "",
+        continuum_wall_s=model_wall, continuum_cpu_s=model_cpu,
+        continuum_cells=model_run.get("cells", np.nan),
+    )
+    return record
+
+
+def compare(scene: str, files: dict) -> pd.DataFrame:
+    costs = cost_columns(files)
+    rows = []
+    have_dem = "dem_profiles" in files
+    for model in MODELS:
+        if f"{model}_profiles" not in files:
+            continue
+        if have_dem:
+            dem_profiles = pd.read_csv(files["dem_profiles"])
+            dem_series = pd.read_csv(files["dem_timeseries"])
+            height = layer_height(dem_profiles)
+            found = errors(pd.read_csv(files[f"{model}_profiles"]), pd.read_csv(files[f"{model}_timeseries"]),
+                           dem_profiles, dem_series, height)
+        else:
+            height, found = np.nan, {q: (np.nan, np.nan, 0) for q in QUANTITIES}
+        for quantity in QUANTITIES:
+            error, noise, points = found[quantity]
+            rows.append(dict(scene=scene, model=model, quantity=quantity, norm=NORMS[quantity], error=error,
+                             dem_noise=noise, points=points, layer_height=height, **costs))
+    if not rows:  # DEM-only scene: costs, no error
+        rows.append(dict(scene=scene, model="", quantity="", norm="", error=np.nan, dem_noise=np.nan,
+                         points=0, layer_height=layer_height(pd.read_csv(files["dem_profiles"])), **costs))
+    return pd.DataFrame(rows)
+
+
+NORMS = {
+    "f_L_profile": "RMS over DEM (t, y) bins, absolute",
+    "v_x_profile": "RMS over DEM (t, y) bins / max DEM v_x",
+    "ycom_L": "RMS over DEM times / DEM layer height",
+    "ycom_S": "RMS over DEM times / DEM layer height",
+    "v_avg": "RMS over DEM times / max DEM v_avg",
+}
+
+
+if __name__ == "__main__":
+    files = {key: value for key, value in snakemake.input.items()}
+    table = compare(snakemake.wildcards.scene, files)
+    table.to_csv(snakemake.output.metrics, index=False, float_format="%.6g")

@@ -1,0 +1,87 @@
+"""Write the scene the continuum model runs.
+
+Continuum-only scene: the scene as given. Scene with DEM (SPEC, paper SM2): the model
+starts from the DEM's profile of the first averaging window (t = 2) and holds the same
+amount of material as the DEM layer:
+- lnb, snb, mixed: a sigmoid f_L(y) = f_b + (f_t - f_b) / (1 + exp(-(y - y0) / w)) fitted
+  by least squares to the DEM f_L(y) at t = 2 (the paper's choice);
+- layered arrangements (LSLS, LSL, ...): one sigmoid cannot hold several interfaces, so the
+  DEM profile at t = 2 itself is used (already averaged over the bin width);
+- solid_volume_per_area (integral of phi dy) is taken from the DEM run record.
+The profile used is written to initial_fit.csv beside the scene, with the DEM data.
+"""
+import json
+import logging
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import yaml
+from scipy.optimize import curve_fit
+
+if "snakemake" in globals():  # a Snakemake job, maybe in a conda env without this project installed
+    sys.path.insert(0, str(Path(snakemake.scriptdir).resolve().parents[1]))
+from continuum.scene import load_scene  # noqa: E402
+
+FIT_TIME = 2.0
+
+
+def sigmoid(y, y0, width, f_bottom, f_top):
+    return f_bottom + (f_top - f_bottom) / (1.0 + np.exp(-(y - y0) / width))
+
+
+def fit_sigmoid(y, f_large, height):
+    """Least-squares sigmoid with physical bounds; a flat profile gives f_bottom = f_top."""
+    guess = (0.5 * height, 1.0, float(f_large[0]), float(f_large[-1]))
+    bounds = ([0.0, 0.05, 0.0, 0.0], [height, height, 1.0, 1.0])
+    (y0, width, f_bottom, f_top), _ = curve_fit(sigmoid, y, f_large, p0=guess, bounds=bounds)
+    return {"y0": float(y0), "width": float(width), "f_bottom": float(f_bottom), "f_top": float(f_top)}
+
+
+def first_window(profiles: pd.DataFrame) -> pd.DataFrame:
+    times = np.sort(profiles["t"].unique())
+    positive = times[times > 0]
+    t_fit = positive[np.argmin(np.abs(positive - FIT_TIME))]
+    window = profiles[profiles["t"] == t_fit].dropna(subset=["f_L"]).sort_values("y")
+    if len(window) < 4:
+        raise ValueError(f"DEM profile at t = {t_fit:g} has {len(window)} bins with f_L; need 4 or more")
+    return window
+
+
+def main(scene_path, out_scene, out_initial, dem_profiles=None, dem_run=None):
+    raw = yaml.safe_load(Path(scene_path).read_text())
+    scene = load_scene(scene_path)
+    raw["continuum"] = dict(raw.get("continuum") or {})
+    out_dir = Path(out_scene).parent
+    if dem_profiles is None:
+        pd.DataFrame({"y": [], "f_L_dem": [], "f_L_initial": []}).to_csv(out_initial, index=False)
+        logging.info("continuum-only scene: run as given")
+    else:
+        record = json.loads(Path(dem_run).read_text())
+        raw["continuum"]["solid_volume_per_area"] = float(record["solid_volume_per_area"])
+        window = first_window(pd.read_csv(dem_profiles))
+        y, f_dem = window["y"].to_numpy(), window["f_L"].to_numpy()
+        if scene.monodisperse:
+            f_initial = np.full_like(y, scene.f_large)
+        elif scene.initial.kind in ("lnb", "snb", "mixed"):
+            params = fit_sigmoid(y, f_dem, float(y.max()))
+            raw["initial"] = {"sigmoid": params}
+            f_initial = sigmoid(y, **params)
+            logging.info("sigmoid fitted to DEM t = %g: %s", window["t"].iloc[0], params)
+        else:
+            raw["initial"] = {"profile_csv": "initial_fit.csv"}
+            f_initial = f_dem
+            logging.info("layered arrangement: DEM profile at t = %g used as the initial state",
+                         window["t"].iloc[0])
+        pd.DataFrame({"y": y, "f_L_dem": f_dem, "f_L_initial": f_initial, "f_L": f_initial}).to_csv(
+            out_initial, index=False, float_format="%.8g")
+    out_dir.mkdir(parents=True, exist_ok=True)
+    Path(out_scene).write_text(yaml.safe_dump(raw, sort_keys=False))
+    load_scene(out_scene)  # the derived scene must itself be valid
+
+
+if __name__ == "__main__":
+    logging.basicConfig(filename=snakemake.log[0], level=logging.INFO)
+    main(snakemake.input.scene, snakemake.output.scene, snakemake.output.initial,
+         snakemake.input.get("dem_profiles"), snakemake.input.get("dem_run"))

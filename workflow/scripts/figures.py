@@ -1,0 +1,116 @@
+"""Per-scene figures in the style of the paper: DEM as symbols, the continuum model as lines
+(two-way solid, one-way dashed); the same colour for the same species or time everywhere."""
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
+
+SPECIES_COLOURS = {"L": "tab:blue", "S": "tab:olive"}  # paper: large blue, small green
+MODEL_STYLES = {"continuum": ("-", "model (two-way)"), "continuum_oneway": ("--", "model (one-way, DEM v_x)")}
+LABELS = {"f_L": r"$f_L$", "v_x": r"$v_x$ / $(gd)^{1/2}$", "I": r"$I$",
+          "tau": r"$|\tau_{yx}|$ / $(mg/d^2)$", "y": r"$y$ / $d$"}
+
+
+def load(files: dict, part: str) -> dict:
+    return {source: pd.read_csv(files[f"{source}_{part}"])
+            for source in ("dem", *MODEL_STYLES) if f"{source}_{part}" in files}
+
+
+def pick_times(profiles: dict, count: int) -> np.ndarray:
+    """Times shared by the sources, spread roughly evenly in sqrt(t) (segregation is fast early)."""
+    sets = [set(np.round(frame["t"].unique(), 6)) for frame in profiles.values()]
+    common = np.array(sorted(set.intersection(*sets))) if sets else np.array([])
+    common = common[common > 0] if (common > 0).any() else common
+    if len(common) <= count:
+        return common
+    targets = np.linspace(np.sqrt(common[0]), np.sqrt(common[-1]), count) ** 2
+    return np.unique([common[np.argmin(np.abs(common - t))] for t in targets])
+
+
+def profile_axes(ax, profiles, column, times):
+    colours = plt.cm.viridis(np.linspace(0, 0.9, len(times)))
+    for t, colour in zip(times, colours):
+        for source, frame in profiles.items():
+            at = frame[np.isclose(frame["t"], t, atol=1e-6)].dropna(subset=[column])
+            if source == "dem":
+                ax.plot(at[column], at["y"], "o", ms=3.5, mfc="none", color=colour, label=f"t = {t:g}")
+            else:
+                ax.plot(at[column], at["y"], MODEL_STYLES[source][0], color=colour, lw=1.3)
+    ax.set_xlabel(LABELS[column])
+    ax.set_ylabel(LABELS["y"])
+
+
+def source_legend(ax, profiles):
+    handles = [plt.Line2D([], [], color="k", marker="o", ls="none", mfc="none", label="DEM")] if "dem" in profiles else []
+    handles += [plt.Line2D([], [], color="k", ls=MODEL_STYLES[s][0], label=MODEL_STYLES[s][1])
+                for s in profiles if s in MODEL_STYLES]
+    return handles
+
+
+def profile_figure(profiles, column, times, path, title):
+    fig, ax = plt.subplots(figsize=(4.5, 4.2))
+    profile_axes(ax, profiles, column, times)
+    first = ax.legend(fontsize=7, loc="upper left", title="time", title_fontsize=7)
+    ax.add_artist(first)
+    ax.legend(handles=source_legend(ax, profiles), fontsize=7, loc="lower right")
+    ax.set_title(title, fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path, dpi=130)
+    plt.close(fig)
+
+
+def noise_band(values: pd.Series) -> np.ndarray:
+    diffs = np.diff(values.to_numpy()) / np.sqrt(2.0)
+    return np.full(len(values), np.sqrt(np.mean(diffs**2)) if len(diffs) > 1 else 0.0)
+
+
+def series_figure(series, columns, path, title, ylabel):
+    fig, ax = plt.subplots(figsize=(5, 3.6))
+    for column, colour, name in columns:
+        for source, frame in series.items():
+            if source == "dem":
+                ax.plot(frame["t"], frame[column], "o", ms=3, mfc="none", color=colour, label=f"{name} DEM")
+                band = noise_band(frame[column])
+                ax.fill_between(frame["t"], frame[column] - band, frame[column] + band, color=colour,
+                                alpha=0.15, lw=0)
+            else:
+                style, label = MODEL_STYLES[source]
+                ax.plot(frame["t"], frame[column], style, color=colour, lw=1.4, label=f"{name} {label}")
+    ax.set_xlabel(r"$t$ / $(d/g)^{1/2}$")
+    ax.set_ylabel(ylabel)
+    ax.legend(fontsize=7)
+    ax.set_title(title, fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path, dpi=130)
+    plt.close(fig)
+
+
+def main(scene, files, outputs, figure_times):
+    profiles, series = load(files, "profiles"), load(files, "timeseries")
+    times = pick_times(profiles, figure_times)
+    profile_figure(profiles, "f_L", times, outputs["f_L_profiles"], f"{scene}: large-species fraction")
+    profile_figure(profiles, "v_x", times, outputs["v_x_profiles"], f"{scene}: velocity")
+    series_figure(series, [("ycom_L", SPECIES_COLOURS["L"], "large"), ("ycom_S", SPECIES_COLOURS["S"], "small")],
+                  outputs["ycom"], f"{scene}: species centre of mass", r"$y_{com}$ / $d$")
+    series_figure(series, [("v_avg", "k", "")], outputs["v_avg"], f"{scene}: depth-averaged velocity",
+                  r"$v_{avg}$ / $(gd)^{1/2}$")
+    fig, axes = plt.subplots(1, 2, figsize=(8, 4), sharey=True)
+    late = times[-2:] if len(times) >= 2 else times
+    for ax, column in zip(axes, ("I", "tau")):
+        profile_axes(ax, profiles, column, late)
+    axes[0].set_xscale("log")
+    axes[0].legend(fontsize=7, title="time", title_fontsize=7)
+    axes[1].legend(handles=source_legend(axes[1], profiles), fontsize=7)
+    fig.suptitle(f"{scene}: inertial number and shear stress", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(outputs["I_tau_profiles"], dpi=130)
+    plt.close(fig)
+
+
+if __name__ == "__main__":
+    files = {key: value for key, value in snakemake.input.items()}
+    main(snakemake.wildcards.scene, files, dict(snakemake.output.items()), snakemake.params.figure_times)
