@@ -34,10 +34,10 @@ def _load_scenes(patterns):
     for path in _scene_paths(patterns):
         raw = yaml.safe_load(path.read_text())
         try:
+            scene = load_scene(path)  # clearest messages: the field and its allowed range
             validate(raw, SCENE_SCHEMA, set_default=False)
-            scene = load_scene(path)
         except (WorkflowError, SceneError) as error:
-            raise WorkflowError(f"invalid scene {path.relative_to(REPO)}: {error}")
+            raise WorkflowError(f"invalid scene {path}: {error}")
         if scene.name in table:
             raise WorkflowError(
                 f"scene name {scene.name!r} is used by both {table[scene.name]['path']} and {path}"

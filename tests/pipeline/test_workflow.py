@@ -1,0 +1,92 @@
+"""The workflow itself: lint-clean, every shipped scene set plans, bad scenes stop it early,
+and each scene gets only the jobs it needs."""
+import re
+
+import pytest
+import yaml
+
+from tests.helpers import REPO, run_snakemake
+
+CONFIGS = sorted((REPO / "workflow/config").glob("*.yaml"))
+
+
+def planned_jobs(output: str) -> dict:
+    """Job counts from the 'Job stats' table of a dry run."""
+    table = output.split("Job stats:")[1].split("Reasons:")[0] if "Job stats:" in output else ""
+    return {name: int(count) for name, count in re.findall(r"^(\w+)\s+(\d+)$", table, re.M) if name != "total"}
+
+
+def write_config(tmp_path, scenes, **extra):
+    config = {"scenes": [str(p) for p in scenes], **extra}
+    path = tmp_path / "config.yaml"
+    path.write_text(yaml.safe_dump(config))
+    return path
+
+
+def scene_file(tmp_path, name, **changes):
+    scene = {"name": name, "size_ratio": 1.5, "f_large": 0.5, "angle_deg": 25, "layer_height": 10,
+             "initial": "lnb", "t_end": 10, "output_every": 2, "continuum": {"cells": 20}, "dem": {"box": [5, 5]}}
+    scene.update(changes)
+    scene = {k: v for k, v in scene.items() if v is not None}
+    path = tmp_path / f"{name}.yaml"
+    path.write_text(yaml.safe_dump(scene))
+    return path
+
+
+def test_lint_is_clean():
+    done = run_snakemake("--lint")
+    assert "Lints for" not in done.stdout + done.stderr, done.stdout + done.stderr
+
+
+@pytest.mark.parametrize("config", CONFIGS, ids=lambda p: p.stem)
+def test_every_scene_set_plans(config, tmp_path):
+    done = run_snakemake("-n", "--cores", "2", "--configfile", str(config), workdir=tmp_path)
+    jobs = planned_jobs(done.stdout)
+    scenes = [yaml.safe_load(p.read_text()) for pattern in yaml.safe_load(config.read_text())["scenes"]
+              for p in REPO.glob(pattern)]
+    assert jobs["figures"] == jobs["compare"] == len(scenes)
+    assert jobs.get("dem_run", 0) == sum("dem" in s for s in scenes)
+    assert jobs["html_report"] == 1
+
+
+def test_scene_gets_only_the_jobs_it_needs(tmp_path):
+    scenes = [
+        scene_file(tmp_path, "model-only", dem=None),
+        scene_file(tmp_path, "dem-only", continuum=None),
+        scene_file(tmp_path, "mono", size_ratio=1.0),
+    ]
+    done = run_snakemake("-n", "--cores", "2", "--configfile", str(write_config(tmp_path, scenes)),
+                         workdir=tmp_path / "work")
+    jobs = planned_jobs(done.stdout)
+    assert jobs["dem_run"] == 2  # dem-only and mono; never the model-only scene
+    assert jobs["continuum_run"] == 2  # model-only and mono two-way; no one-way for monodisperse
+    assert "continuum_oneway_scene" not in jobs
+    assert "dem-only/continuum" not in done.stdout and "model-only/dem" not in done.stdout
+
+
+@pytest.mark.parametrize("changes, field", [
+    ({"f_large": 1.5}, "f_large"),
+    ({"angle_deg": 95}, "angle_deg"),
+    ({"size_ratio": 0.5}, "size_ratio"),
+    ({"initial": "upside-down"}, "initial"),
+    ({"layer_height": None}, "layer_height"),
+    ({"output_every": 50}, "output_every"),
+])
+def test_invalid_scene_stops_before_any_job(tmp_path, changes, field):
+    bad = scene_file(tmp_path, "bad-scene", **changes)
+    done = run_snakemake("-n", "--cores", "2", "--configfile", str(write_config(tmp_path, [bad])),
+                         workdir=tmp_path / "work", check=False)
+    message = done.stdout + done.stderr
+    assert done.returncode != 0
+    assert "bad-scene" in message and field in message, message[-2000:]
+    assert not (tmp_path / "work" / "results").exists()
+
+
+def test_duplicate_scene_names_are_refused(tmp_path):
+    first = scene_file(tmp_path, "twin")
+    second = tmp_path / "copy" / "twin.yaml"
+    second.parent.mkdir()
+    second.write_text(first.read_text())
+    done = run_snakemake("-n", "--configfile", str(write_config(tmp_path, [first, second])),
+                         workdir=tmp_path / "work", check=False)
+    assert done.returncode != 0 and "twin" in done.stdout + done.stderr
