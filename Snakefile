@@ -24,6 +24,7 @@ include: "workflow/rules/dem.smk"
 include: "workflow/rules/continuum.smk"
 include: "workflow/rules/compare.smk"
 include: "workflow/rules/report.smk"
+include: "workflow/rules/validation.smk"
 
 
 rule all:

@@ -62,6 +62,12 @@ ONE_WAY_SCENES = [
     for name in CONTINUUM_SCENES
     if config["one_way"] and SCENES[name]["dem"] and not SCENES[name]["monodisperse"]
 ]
+RHEOLOGY_SCENES = sorted(_load_scenes(config["rheology"])) if config["rheology"] else []
+if set(RHEOLOGY_SCENES) - set(DEM_SCENES):
+    raise WorkflowError(
+        f"config 'rheology': scenes {sorted(set(RHEOLOGY_SCENES) - set(DEM_SCENES))} must also be "
+        "in 'scenes' and have a 'dem' section"
+    )
 FIGURES = ["f_L_profiles", "v_x_profiles", "ycom", "v_avg", "I_tau_profiles"]
 
 
@@ -124,4 +130,6 @@ def final_outputs():
         f"{RESULTS}/report/error_vs_runtime.png",
         f"{RESULTS}/report/report.html",
     ]
+    if RHEOLOGY_SCENES:
+        spanning += [f"{RESULTS}/validation/rheology_fit.csv", f"{RESULTS}/validation/rheology_fit.png"]
     return per_scene + spanning

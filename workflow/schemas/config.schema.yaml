@@ -7,6 +7,13 @@ properties:
     type: array
     items: {type: string}
     minItems: 1
+  rheology:
+    description: >
+      scene files or globs (among `scenes`) of steady monodisperse layers whose bulk DEM
+      rheology is fitted into results/validation/rheology_fit.csv; empty: no fit
+    type: array
+    items: {type: string}
+    default: []
   results:
     description: folder that receives every output (SPEC layout below it)
     type: string

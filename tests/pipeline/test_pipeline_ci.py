@@ -1,0 +1,83 @@
+"""The CI-sized pipeline end to end with real LAMMPS and the real solver, then a check of what
+it wrote: every file of the data contract, its columns, finite values, loose physical bounds."""
+import json
+
+import numpy as np
+import pandas as pd
+import pytest
+import yaml
+
+from continuum.contract import PROFILE_COLUMNS, TIMESERIES_COLUMNS
+from tests.helpers import REPO, run_snakemake
+
+pytestmark = [pytest.mark.pipeline, pytest.mark.lammps]
+CONFIG = REPO / "workflow/config/ci.yaml"
+SCENES = {s["name"]: s for s in (yaml.safe_load(p.read_text()) for p in sorted((REPO / "workflow/scenes/ci").glob("*.yaml")))}
+
+
+@pytest.fixture(scope="module")
+def results(tmp_path_factory):
+    work = tmp_path_factory.mktemp("ci-pipeline")
+    run_snakemake("--cores", "2", "--configfile", str(CONFIG), workdir=work, timeout=1500)
+    return work / "results"
+
+
+def test_nothing_left_to_do_after_a_run(results):
+    done = run_snakemake("-n", "--cores", "2", "--configfile", str(CONFIG), workdir=results.parent)
+    assert "Nothing to be done" in done.stdout + done.stderr
+
+
+def test_changing_a_figure_setting_reruns_only_figures(results):
+    done = run_snakemake("-n", "--cores", "2", "--configfile", str(CONFIG), "--config", "figure_times=3",
+                         workdir=results.parent)
+    planned = set(line.split()[1].rstrip(":") for line in done.stdout.splitlines() if line.startswith("rule "))
+    assert planned and planned <= {"figures", "html_report", "all"}, planned
+
+
+@pytest.mark.parametrize("name", SCENES)
+def test_contract_files_of_each_source(results, name):
+    scene = SCENES[name]
+    sources = (["dem"] if "dem" in scene else []) + (["continuum"] if "continuum" in scene else [])
+    for source in sources:
+        folder = results / name / source
+        prof = pd.read_csv(folder / "profiles.csv")
+        series = pd.read_csv(folder / "timeseries.csv")
+        assert list(prof.columns) == list(PROFILE_COLUMNS)
+        assert list(series.columns) == list(TIMESERIES_COLUMNS)
+        assert set(prof["source"]) == set(series["source"]) == {source}
+        assert json.loads((folder / "run.json").read_text())["wall_s"] > 0
+        assert series["t"].max() == pytest.approx(scene["t_end"])
+        for column in ("f_L", "v_x", "phi"):
+            assert np.isfinite(prof[column]).all(), f"{source} {column} has non-finite values"
+        assert prof["f_L"].between(0, 1).all()
+        assert prof["phi"].between(0.2, 0.75).all()
+        for column in ("ycom_L", "ycom_S", "v_avg"):
+            assert (series[column].dropna() >= 0).all()
+        mono = scene["size_ratio"] == 1 or scene["f_large"] in (0, 1)
+        assert series["ycom_L" if scene["f_large"] == 1 else "ycom_S"].notna().all()
+        if not mono:
+            assert series["ycom_L"].notna().all() and series["ycom_S"].notna().all()
+        last = prof[prof["t"] == prof["t"].max()].sort_values("y")
+        assert last["v_x"].iloc[-1] > last["v_x"].iloc[0], f"{source}: surface not faster than the base"
+
+
+def test_metrics_and_report(results):
+    metrics = pd.read_csv(results / "report/metrics.csv")
+    assert set(metrics["scene"]) == set(SCENES)
+    compared = metrics[metrics["scene"].isin([n for n, s in SCENES.items() if "dem" in s and "continuum" in s])]
+    two_way = compared[compared["model"] == "continuum"]
+    assert len(two_way) == 5 * len(two_way["scene"].unique())
+    mono = {n for n, s in SCENES.items() if s["size_ratio"] == 1 or s["f_large"] in (0, 1)}
+    absent = two_way["scene"].isin(mono) & (two_way["quantity"] == "ycom_L")  # no large species at all
+    assert np.isfinite(two_way.loc[~absent, "error"]).all()
+    # Loose physical bounds: centre of mass within 25 % of the layer; f_L within 0.3 on average.
+    assert (two_way[two_way["quantity"].str.startswith("ycom")]["error"] < 0.25).all()
+    assert (two_way[two_way["quantity"] == "f_L_profile"]["error"] < 0.3).all()
+    assert (compared["dem_wall_s"] > 0).all() and (compared["continuum_wall_s"] > 0).all()
+    runtime = pd.read_csv(results / "report/error_vs_runtime.csv")
+    assert {"ycom_L_error", "dem_wall_s", "continuum_wall_s", "continuum_cells", "dem_atoms"} <= set(runtime.columns)
+    html = (results / "report/report.html").read_text()
+    assert html.count("<img") == 1 + 5 * len(SCENES)
+    for name in SCENES:
+        for figure in ("f_L_profiles", "v_x_profiles", "ycom", "v_avg", "I_tau_profiles"):
+            assert (results / name / "figures" / f"{figure}.png").stat().st_size > 5000

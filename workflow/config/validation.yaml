@@ -1,0 +1,11 @@
+# Validation campaign (issue 5): rheology check on steady monodisperse layers, then the
+# paper's scenes in reduced boxes.
+scenes:
+  - workflow/scenes/validation/rheology/*.yaml
+  - workflow/scenes/paper/reduced/*.yaml
+rheology:
+  - workflow/scenes/validation/rheology/*.yaml
+results: results
+one_way: true
+figure_times: 5
+dem: {threads: 1, mpi: 1, mem_mb: 2000, runtime_min: 120}

@@ -1,0 +1,12 @@
+# Steady monodisperse layer for the rheology check (issue 5, part 1): bulk mu(I), phi(I), a.
+name: mono-theta25
+size_ratio: 1.0
+f_large: 0.0
+angle_deg: 25
+layer_height: 20
+initial: mixed
+t_end: 400
+output_every: 2
+role: check
+continuum: {cells: 100}
+dem: {box: [8, 8], seed: 1}
