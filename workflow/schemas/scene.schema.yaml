@@ -38,8 +38,4 @@ properties:
   params: {type: object, description: overrides of closure parameters (SPEC names)}
   continuum: {type: [object, "null"], description: "present: run the model on this scene"}
   dem: {type: [object, "null"], description: "present: run DEM on this scene"}
-  role:
-    description: "validation role: training scenes calibrate closures, held_back scenes only test them"
-    type: string
-    enum: [training, held_back, check]
 required: [name, size_ratio, f_large, angle_deg, layer_height, initial, t_end, output_every]

@@ -7,6 +7,5 @@ layer_height: 20
 initial: mixed
 t_end: 400
 output_every: 2
-role: check
 continuum: {cells: 100}
 dem: {box: [8, 8], seed: 1}
