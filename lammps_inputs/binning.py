@@ -1,0 +1,208 @@
+"""Binning: raw LAMMPS window averages -> the data contract (profiles.csv, timeseries.csv).
+
+LAMMPS sums, per bin of width w by sphere centre and per species, the volume, x
+momentum, stress trace and xz stress of the spheres (window averages). Here each
+species' sums are spread over the bins its spheres span, in proportion to the slice
+of a sphere of that diameter inside each bin (centres taken uniform within their bin),
+so a large sphere's volume is never dumped into one thin bin. Then, per bin:
+
+    phi      solid volume / bin volume
+    f_L      large solid volume / all solid volume
+    v_x      x momentum / mass (mass = rho_p * volume: one density)
+    P        -(trace of the summed stress/atom, streaming part removed) / (3 bin volume)
+    tau      |sum of stress_xz| / bin volume
+    gammadot d v_x / d y (centred differences of the binned profile)
+    I        gammadot d_mix / sqrt(P / rho_p), d_mix = f_S * 1 + f_L * r
+
+y = z - base_reference_z (the mean top of the base spheres). Bins below y = 0 and
+above the free surface are dropped; the free surface is where phi, going up, first
+falls below half its bulk value (bulk: median phi of the bins above half the peak).
+
+Resumed runs write one file per invocation (segment); a window present in several
+segments is taken from the latest, which is the trajectory that went on to the end.
+"""
+from __future__ import annotations
+
+import math
+import re
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from continuum.contract import write_profiles, write_timeseries
+
+from .generate import PARTICLE_DENSITY, read_setup
+
+SUBSAMPLES = 16  # centre positions per bin used to average the sphere-slice kernel
+
+
+class BinningError(RuntimeError):
+    """The raw LAMMPS outputs are missing or unreadable."""
+
+
+def _segment_files(out_dir: Path, stem: str, suffix: str) -> list[Path]:
+    pattern = re.compile(rf"^{stem}\.(\d+)\.{suffix}$")
+    found = [(int(m.group(1)), p) for p in out_dir.iterdir() if (m := pattern.match(p.name))]
+    return [p for _, p in sorted(found)]
+
+
+def read_chunk_file(path: Path, n_columns: int) -> dict[int, np.ndarray]:
+    """{timestep: (n_bins, n_columns) array of values} from a fix ave/chunk file; a block
+    cut short by an interrupted run is dropped."""
+    blocks: dict[int, np.ndarray] = {}
+    lines = [line for line in path.read_text().splitlines() if line and not line.startswith("#")]
+    i = 0
+    while i < len(lines):
+        head = lines[i].split()
+        step, n_bins = int(head[0]), int(head[1])
+        rows = lines[i + 1:i + 1 + n_bins]
+        if len(rows) < n_bins:
+            break
+        table = np.array([row.split() for row in rows], dtype=float)
+        if table.shape[1] < 3 + n_columns:
+            break
+        blocks[step] = table[:, 3:3 + n_columns]
+        i += 1 + n_bins
+    return blocks
+
+
+def read_time_file(path: Path) -> dict[int, np.ndarray]:
+    blocks = {}
+    for line in path.read_text().splitlines():
+        if line and not line.startswith("#"):
+            values = line.split()
+            blocks[int(values[0])] = np.array(values[1:], dtype=float)
+    return blocks
+
+
+def merged_segments(out_dir: Path, stem: str, suffix: str, reader) -> dict[int, np.ndarray]:
+    """Windows of all segments; for a window in several, the latest segment's value."""
+    merged: dict[int, np.ndarray] = {}
+    for path in _segment_files(out_dir, stem, suffix):
+        merged.update(reader(path))
+    return merged
+
+
+def sphere_fraction_below(height: np.ndarray, diameter: float) -> np.ndarray:
+    """Fraction of a sphere's volume below `height` measured from its centre."""
+    radius = diameter / 2.0
+    cap = np.clip(height + radius, 0.0, diameter)
+    return cap ** 2 * (3.0 * radius - cap) / (4.0 * radius ** 3)
+
+
+def spreading_matrix(n_bins: int, width: float, diameter: float) -> np.ndarray:
+    """K[i, j]: share of the content of centre-bin j that lies in bin i (columns sum to 1
+    except for spheres reaching beyond the binned range)."""
+    edges = np.arange(n_bins + 1) * width
+    offsets = (np.arange(SUBSAMPLES) + 0.5) / SUBSAMPLES * width
+    centres = (np.arange(n_bins)[:, None] * width + offsets[None, :]).ravel()
+    below = sphere_fraction_below(edges[:, None] - centres[None, :], diameter)
+    share = np.diff(below, axis=0)  # (n_bins, n_bins * SUBSAMPLES)
+    return share.reshape(n_bins, n_bins, SUBSAMPLES).mean(axis=2)
+
+
+def free_surface_index(phi: np.ndarray) -> int:
+    """Index of the first bin above the free surface (phi < half its bulk value)."""
+    if not np.any(phi > 0):
+        return 0
+    bulk = float(np.median(phi[phi > 0.5 * phi.max()]))
+    peak = int(np.argmax(phi))
+    above = np.flatnonzero(phi[peak:] < 0.5 * bulk)
+    return peak + int(above[0]) if above.size else len(phi)
+
+
+def window_profile(values: np.ndarray, setup: dict, spread: dict[str, np.ndarray]) -> pd.DataFrame:
+    """Profiles of one window from its (n_bins, columns) per-bin sums."""
+    columns = setup["bins"]["columns"]
+    lx, ly = setup["box"]
+    width = setup["bins"]["width"]
+    bin_volume = lx * ly * width
+    raw = {name: values[:, k] for k, name in enumerate(columns)}
+    kinds = list(setup["species"])
+    mass_all = sum(PARTICLE_DENSITY * raw[f"volume_{k}"] for k in kinds)
+    momentum_all = sum(raw[f"momentum_x_{k}"] for k in kinds)
+    streaming_v = np.divide(momentum_all, mass_all, out=np.zeros_like(mass_all), where=mass_all > 0)
+    volume = {}
+    momentum = np.zeros_like(mass_all)
+    trace = np.zeros_like(mass_all)
+    shear = np.zeros_like(mass_all)
+    for k in kinds:
+        K = spread[k]
+        volume[k] = K @ raw[f"volume_{k}"]
+        momentum += K @ raw[f"momentum_x_{k}"]
+        # stress/atom holds -m v v: add back the streaming part m V_x^2 of each species
+        trace += K @ (raw[f"stress_trace_{k}"] + raw[f"momentum_x_{k}"] * streaming_v)
+        shear += K @ raw[f"stress_xz_{k}"]
+    solid = sum(volume.values())
+    with np.errstate(invalid="ignore", divide="ignore"):
+        phi = solid / bin_volume
+        v_x = momentum / (PARTICLE_DENSITY * solid)
+        pressure = -trace / (3.0 * bin_volume)
+        if "L" in kinds and "S" in kinds:
+            f_large = volume["L"] / solid
+        else:
+            f_large = np.full_like(phi, setup["f_large_single"] if setup["f_large_single"] is not None else np.nan)
+        y = setup["bins"]["lo_z"] + (np.arange(len(phi)) + 0.5) * width - setup["base_reference_z"]
+        gammadot = np.gradient(v_x, y)
+        d_large = setup["species"].get("L", {}).get("diameter", 1.0)
+        d_mix = np.where(np.isfinite(f_large), (1.0 - f_large) * 1.0 + f_large * d_large,
+                         setup["species"][kinds[0]]["diameter"])
+        inertial = np.abs(gammadot) * d_mix / np.sqrt(pressure / PARTICLE_DENSITY)
+    frame = pd.DataFrame({"y": y, "f_L": f_large, "v_x": v_x, "phi": phi, "P": pressure,
+                          "tau": np.abs(shear) / bin_volume, "I": inertial, "gammadot": gammadot})
+    keep = (y > 0) & (np.arange(len(phi)) < free_surface_index(phi))
+    return frame[keep]
+
+
+def kept_time(step: int, setup: dict) -> float | None:
+    """Simulated time of a window if the contract wants it (t = 2 and multiples of output_every)."""
+    t = step * setup["schedule"]["dt"]
+    every = setup["output_every"]
+    if abs(t - setup["schedule"]["window"]) < 1e-6 or abs(t / every - round(t / every)) < 1e-6:
+        return round(t, 9)
+    return None
+
+
+def bin_outputs(out_dir: str | Path) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """Contract frames (profiles, timeseries) from the raw files in out_dir."""
+    out = Path(out_dir)
+    setup = read_setup(out)
+    columns = setup["bins"]["columns"]
+    chunks = merged_segments(out, "profiles", "chunk", lambda p: read_chunk_file(p, len(columns)))
+    series = merged_segments(out, "timeseries", "dat", read_time_file)
+    if not chunks or not series:
+        raise BinningError(f"{out}: no raw LAMMPS window outputs (profiles.N.chunk, timeseries.N.dat); "
+                           "was the run made with dem.diagnostics false, or did it stop before t = 2?")
+    width, n_bins = setup["bins"]["width"], setup["bins"]["count"]
+    spread = {k: spreading_matrix(n_bins, width, spec["diameter"]) for k, spec in setup["species"].items()}
+    profiles = []
+    for step in sorted(chunks):
+        t = kept_time(step, setup)
+        if t is not None:
+            frame = window_profile(chunks[step], setup, spread)
+            profiles.append(frame.assign(source="dem", t=t))
+    kinds = list(setup["species"])
+    rows = []
+    for step in sorted(series):
+        t = kept_time(step, setup)
+        if t is None:
+            continue
+        values = dict(zip([f"ycom_{k}" for k in kinds] + ["v_avg"], series[step]))
+        rows.append({"source": "dem", "t": t, "ycom_L": values.get("ycom_L", math.nan),
+                     "ycom_S": values.get("ycom_S", math.nan), "v_avg": values["v_avg"]})
+    return pd.concat(profiles, ignore_index=True), pd.DataFrame(rows)
+
+
+def write_contract(out_dir: str | Path) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """Bin the raw outputs of out_dir into out_dir/profiles.csv and out_dir/timeseries.csv."""
+    profiles, series = bin_outputs(out_dir)
+    write_profiles(profiles, Path(out_dir) / "profiles.csv")
+    write_timeseries(series, Path(out_dir) / "timeseries.csv")
+    return profiles, series
+
+
+def slip_ratio(profiles: pd.DataFrame) -> float:
+    """Lowest-bin v_x over the largest v_x (the surface), in the last window."""
+    last = profiles[profiles["t"] == profiles["t"].max()].sort_values("y")
+    return float(last["v_x"].iloc[0] / last["v_x"].max())

@@ -1,0 +1,77 @@
+"""Where LAMMPS lives in this virtual environment, and how to start it without user setup.
+
+The lammps wheel ships the `lmp` binary inside the package and links it against the
+MPI library of the mpich wheel, which is not on the loader path of a fresh venv. Runs
+use the binary as a subprocess with that folder added to LD_LIBRARY_PATH (robust: a
+crash or an MPI launch never takes the Python process down). For the Python module,
+`load_lammps()` preloads the MPI library first so `lammps.lammps()` can be created.
+"""
+from __future__ import annotations
+
+import ctypes
+import os
+import shutil
+import sys
+from functools import lru_cache
+from importlib import metadata
+from pathlib import Path
+
+
+class LammpsNotFound(RuntimeError):
+    """The lammps wheel (or its MPI library) is not installed in this environment."""
+
+
+@lru_cache(maxsize=None)
+def mpi_library_dir() -> Path | None:
+    """Folder of libmpi.so.* from the mpich wheel, or None where MPI comes from the system."""
+    try:
+        files = metadata.files("mpich") or []
+    except metadata.PackageNotFoundError:
+        return None
+    for entry in files:
+        if "libmpi.so" in entry.name:
+            return Path(entry.locate()).resolve().parent
+    return None
+
+
+@lru_cache(maxsize=None)
+def lmp_binary() -> Path:
+    try:
+        import lammps
+    except ImportError as err:
+        raise LammpsNotFound('the lammps package is missing: pip install "lammps[mpi]"') from err
+    binary = Path(lammps.__file__).with_name("lmp")
+    if not binary.is_file():
+        raise LammpsNotFound(f"no lmp executable next to {lammps.__file__}")
+    return binary
+
+
+def mpiexec() -> Path:
+    """mpiexec of the same environment (the mpich wheel puts it next to python)."""
+    local = Path(sys.executable).with_name("mpiexec")
+    found = local if local.is_file() else shutil.which("mpiexec")
+    if not found:
+        raise LammpsNotFound("no mpiexec in this environment; install lammps[mpi] or run with --mpi 1")
+    return Path(found)
+
+
+def subprocess_env(threads: int) -> dict[str, str]:
+    """Environment for the LAMMPS subprocess: MPI library on the loader path, OpenMP threads."""
+    env = dict(os.environ)
+    lib = mpi_library_dir()
+    if lib is not None:
+        env["LD_LIBRARY_PATH"] = os.pathsep.join(p for p in (str(lib), env.get("LD_LIBRARY_PATH")) if p)
+    env["OMP_NUM_THREADS"] = str(threads)
+    return env
+
+
+def load_lammps(*cmdargs: str):
+    """A lammps.lammps instance (Python library interface) in a fresh venv."""
+    lib = mpi_library_dir()
+    if lib is not None:
+        # the versioned file: plain libmpi.so in the wheel is a linker script, not a library
+        for candidate in sorted(lib.glob("libmpi.so.[0-9]*")):
+            ctypes.CDLL(str(candidate), mode=ctypes.RTLD_GLOBAL)
+            break
+    from lammps import lammps
+    return lammps(cmdargs=list(cmdargs) or ["-log", "none", "-screen", "none"])

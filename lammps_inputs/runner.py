@@ -1,0 +1,331 @@
+"""Running a scene: settle, flow to t_end, resume from the last restart, watch and record.
+
+One LAMMPS subprocess per stage invocation. Its screen output is read live: thermo
+lines give progress (simulated time, rate, ETA) and are checked for NaN energies,
+lost atoms and a layer that does not flow; LAMMPS ERROR lines are reported with the
+stage and time. run.json says "running" while LAMMPS works, "failed" with the reason,
+and "complete" only once the contract CSVs (or, with raw_only, the raw files) are final.
+"""
+from __future__ import annotations
+
+import json
+import math
+import os
+import re
+import resource
+import signal
+import subprocess
+import sys
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Callable
+
+from continuum.contract import write_run_json
+from continuum.scene import Scene, load_scene
+
+from .binning import slip_ratio, write_contract
+from .generate import INPUT_FILES, SETUP_FILE, generate, read_setup
+from .lammps_env import lmp_binary, mpiexec, subprocess_env
+from .settings import load_dem_settings
+
+RESTARTS_KEPT = 2
+PROGRESS_EVERY_S = 10.0
+THERMO_LINE = re.compile(r"^\s*(\d+)\s+(\S+)\s+(\S+)\s+(?:(\S+)\s+)?(\d+)\s+(\S+)\s*$")
+LOOP_LINE = re.compile(r"Loop time of (\S+) on (\d+) procs for (\d+) steps with (\d+) atoms")
+VERSION_LINE = re.compile(r"^LAMMPS \((.+)\)")
+
+
+class DemRunError(RuntimeError):
+    """A DEM run failed; the message says what went wrong, in which stage and at what time."""
+
+
+@dataclass
+class Launch:
+    """How LAMMPS is started: serial, OpenMP threads, or MPI ranks (x and y cut only)."""
+    threads: int = 1
+    mpi: int = 1
+
+    def command(self, *args: str) -> list[str]:
+        cmd = [str(lmp_binary()), *args]
+        if self.threads > 1:
+            cmd += ["-sf", "omp", "-pk", "omp", str(self.threads)]
+        if self.mpi > 1:
+            cmd = [str(mpiexec()), "-n", str(self.mpi), *cmd]
+        return cmd
+
+
+@dataclass
+class StageWatch:
+    """Live checks and progress for one LAMMPS stage."""
+    stage: str
+    t_end: float
+    n_atoms: int
+    progress: Callable[[str], None]
+    flow_check: tuple[float, float] | None = None  # (time, minimum v_avg)
+    started: float = field(default_factory=time.monotonic)
+    last_report: float = 0.0
+    first_time: float | None = None
+    last_time: float | None = None
+    in_thermo: bool = False
+    errors: list[str] = field(default_factory=list)
+
+    def line(self, text: str) -> str | None:
+        """Process one screen line; return a failure message to stop the run, or None."""
+        if text.startswith("ERROR"):
+            where = f" (last thermo output at t = {self.last_time:g})" if self.last_time is not None else ""
+            self.errors.append(text.strip() + where)
+            return None
+        if text.split()[:2] == ["Step", "Time"]:
+            self.in_thermo = True
+            return None
+        if text.startswith("Loop time"):
+            self.in_thermo = False
+        match = THERMO_LINE.match(text) if self.in_thermo else None
+        if not match:
+            return None
+        step, t, ke, v_avg, atoms = (match.group(1), float(match.group(2)), match.group(3),
+                                     match.group(4), int(match.group(5)))
+        if not math.isfinite(float(ke)):
+            return f"{self.stage}: kinetic energy is {ke} at t = {t:g} (step {step}); the run blew up"
+        if atoms != self.n_atoms:
+            return f"{self.stage}: lost atoms at t = {t:g} (step {step}): {atoms} of {self.n_atoms} left"
+        if v_avg is not None and not math.isfinite(float(v_avg)):
+            return f"{self.stage}: mean velocity is {v_avg} at t = {t:g} (step {step})"
+        if self.flow_check and v_avg is not None and t >= self.flow_check[0] and float(v_avg) < self.flow_check[1]:
+            return (f"{self.stage}: the layer does not flow: v_avg = {float(v_avg):.3g} < dem.min_flow_velocity = "
+                    f"{self.flow_check[1]:g} at t = {t:g} (check time dem.flow_check_time = {self.flow_check[0]:g}); "
+                    "is the angle below the yield angle?")
+        if self.first_time is None:
+            self.first_time = t
+        self.last_time = t
+        now = time.monotonic()
+        if now - self.last_report >= PROGRESS_EVERY_S or t >= self.t_end:
+            self.last_report = now
+            self.progress(self.status(t, now))
+        return None
+
+    def status(self, t: float, now: float) -> str:
+        elapsed = now - self.started
+        done = t - (self.first_time or 0.0)
+        rate = done / elapsed if elapsed > 0 else 0.0
+        eta = (self.t_end - t) / rate if rate > 0 else math.inf
+        eta_text = time.strftime("%H:%M:%S", time.gmtime(eta)) if math.isfinite(eta) and eta < 86400 * 30 else "?"
+        return (f"[{self.stage}] t = {t:.6g} / {self.t_end:g} ({100 * t / self.t_end:.1f}%), "
+                f"{rate:.3g} time units/s, ETA {eta_text}")
+
+
+def run_lammps(out: Path, launch: Launch, args: list[str], watch: StageWatch, log_name: str) -> None:
+    """Run one LAMMPS stage in out; raise DemRunError with the reason if it fails."""
+    cmd = launch.command("-in", args[0], "-log", log_name, "-nocite", *args[1:])
+    # own process group: a failure, Ctrl-C or SIGTERM of the runner stops mpiexec and its ranks too
+    proc = subprocess.Popen(cmd, cwd=out, env=subprocess_env(launch.threads), stdout=subprocess.PIPE,
+                            stderr=subprocess.STDOUT, text=True, bufsize=1, start_new_session=True)
+    failure = None
+    try:
+        assert proc.stdout is not None
+        for text in proc.stdout:
+            failure = watch.line(text)
+            if failure:
+                break
+        if failure:
+            os.killpg(proc.pid, signal.SIGKILL)
+    except BaseException:
+        os.killpg(proc.pid, signal.SIGKILL)
+        raise
+    finally:
+        proc.wait()
+    if failure:
+        raise DemRunError(failure)
+    if proc.returncode != 0 or watch.errors:
+        detail = "; ".join(watch.errors) or f"exit status {proc.returncode}"
+        raise DemRunError(f"{watch.stage}: LAMMPS failed ({detail}); see {out / log_name}")
+
+
+def restart_step(path: Path) -> int:
+    return int(path.name.split(".")[1])
+
+
+def flow_restarts(out: Path) -> list[Path]:
+    """Flow restart files, oldest first."""
+    return sorted(out.glob("flow.*.restart"), key=restart_step)
+
+
+def prune_restarts(out: Path) -> None:
+    for old in flow_restarts(out)[:-RESTARTS_KEPT]:
+        old.unlink(missing_ok=True)
+
+
+def segment_logs(out: Path) -> list[Path]:
+    return sorted(out.glob("log.flow.*.lammps"), key=lambda p: int(p.name.split(".")[2]))
+
+
+def loop_totals(logs: list[Path]) -> tuple[float, int]:
+    """(seconds in LAMMPS run loops, atom-steps) over the given logs."""
+    seconds, atom_steps = 0.0, 0
+    for log in filter(Path.is_file, logs):
+        for match in LOOP_LINE.finditer(log.read_text(errors="replace")):
+            seconds += float(match.group(1))
+            atom_steps += int(match.group(3)) * int(match.group(4))
+    return seconds, atom_steps
+
+
+def lammps_version(out: Path) -> str | None:
+    for log in [out / "log.settle.lammps", *segment_logs(out)]:
+        if log.is_file():
+            for text in log.read_text(errors="replace").splitlines()[:3]:
+                if match := VERSION_LINE.match(text):
+                    return match.group(1)
+    return None
+
+
+def settled_layer_height(out: Path) -> float | None:
+    log = out / "log.settle.lammps"
+    if log.is_file():
+        found = re.findall(r"^SETTLED layer_height (\S+)", log.read_text(errors="replace"), re.M)
+        if found:
+            return float(found[-1])
+    return None
+
+
+def scene_fingerprint(scene: Scene) -> dict:
+    """What fixes the DEM inputs: a folder generated for another scene is not reused."""
+    return {"name": scene.name, "size_ratio": scene.size_ratio, "f_large": scene.f_large,
+            "angle_deg": scene.angle_deg, "layer_height": scene.layer_height,
+            "initial": [scene.initial.kind, list(scene.initial.layers)], "t_end": scene.t_end,
+            "output_every": scene.output_every, "dem": dict(scene.dem or {})}
+
+
+def ensure_generated(scene: Scene, out: Path) -> dict:
+    """Inputs for the scene in out: generated if missing; refused if they belong to another scene."""
+    fingerprint_file = out / "scene_fingerprint.json"
+    fingerprint = json.loads(json.dumps(scene_fingerprint(scene)))
+    if (out / SETUP_FILE).is_file() and all((out / f).is_file() for f in INPUT_FILES):
+        if fingerprint_file.is_file() and json.loads(fingerprint_file.read_text()) != fingerprint:
+            raise DemRunError(f"{out} holds a DEM run of a different scene definition; use an empty folder")
+        return read_setup(out)
+    setup = generate(scene, out)
+    fingerprint_file.write_text(json.dumps(fingerprint, indent=2) + "\n")
+    return setup
+
+
+def settle(out: Path, setup: dict, launch: Launch, progress: Callable[[str], None]) -> None:
+    if (out / "settled.restart").is_file():
+        return
+    steps = setup["schedule"]["settle_steps"]
+    watch = StageWatch("settle", steps * setup["schedule"]["dt"], setup["n_atoms"], progress)
+    run_lammps(out, launch, ["settle.in"], watch, "log.settle.lammps")
+    (out / "settled.partial.restart").replace(out / "settled.restart")
+
+
+def flow(out: Path, setup: dict, settings, launch: Launch, progress: Callable[[str], None]) -> None:
+    """Run (or resume) the flow stage to t_end. A restart file LAMMPS cannot read (cut short by
+    a kill) is removed and the one before it is used."""
+    end = setup["schedule"]["end_steps"]
+    dt = setup["schedule"]["dt"]
+    while True:
+        restarts = flow_restarts(out)
+        if restarts and restart_step(restarts[-1]) >= end:
+            return
+        start = restarts[-1] if restarts else out / "settled.restart"
+        segment = len(segment_logs(out))
+        watch = StageWatch(f"flow segment {segment}", end * dt, setup["n_atoms"], progress,
+                           flow_check=(settings.flow_check_time, settings.min_flow_velocity)
+                           if settings.min_flow_velocity > 0 else None)
+        if restarts:
+            progress(f"[flow] resuming from {start.name} (t = {restart_step(start) * dt:g})")
+        try:
+            run_lammps(out, launch, ["flow.in", "-var", "restart_file", start.name, "-var", "segment", str(segment)],
+                       watch, f"log.flow.{segment}.lammps")
+        except DemRunError as err:
+            unreadable = any("restart" in e.lower() for e in watch.errors) and watch.first_time is None
+            if restarts and unreadable:
+                progress(f"[flow] {start.name} is unreadable ({err}); falling back to the one before")
+                start.unlink()
+                continue
+            raise
+        finally:
+            prune_restarts(out)
+        return
+
+
+def read_record(out: Path) -> dict:
+    path = out / "run.json"
+    return json.loads(path.read_text()) if path.is_file() else {}
+
+
+def provenance(scene: Scene, setup: dict, settings, out: Path, launch: Launch) -> dict:
+    species = setup["species"]
+    return {
+        "scene": scene.name, "source": "dem", "input_files": setup["input_files"] + [SETUP_FILE],
+        "lammps_version": lammps_version(out), "seed": settings.seed,
+        "n_small": species.get("S", {}).get("count", 0), "n_large": species.get("L", {}).get("count", 0),
+        "n_base": setup["n_base"], "f_large_target": scene.f_large,
+        "f_large_achieved": setup["f_large_achieved"], "box": setup["box"],
+        "solid_volume_per_area": setup["solid_volume_per_area"],
+        "layer_height_settled": settled_layer_height(out), "base_reference_z": setup["base_reference_z"],
+        "dt": setup["schedule"]["dt"], "averaging_window": setup["schedule"]["window"],
+        "contact": settings.contact, "threads": launch.threads, "mpi": launch.mpi,
+        "settings": settings.as_record(), "t_end": scene.t_end, "output_every": scene.output_every,
+    }
+
+
+def rebin(out_dir: str | Path) -> dict:
+    """Contract CSVs from the raw outputs in out_dir (never reruns DEM); run.json gains the slip."""
+    out = Path(out_dir)
+    profiles, _ = write_contract(out)
+    record = read_record(out)
+    if record:
+        record.update(slip_ratio=slip_ratio(profiles), outputs="contract")
+        write_run_json(record, out / "run.json")
+    return record
+
+
+def run_scene(scene_source, out_dir: str | Path, threads: int = 1, mpi: int = 1, raw_only: bool = False,
+              progress: Callable[[str], None] | None = None) -> dict:
+    """Generate (if needed), settle, flow to t_end (resuming), bin, record. Returns run.json's record."""
+    progress = progress or (lambda text: print(text, file=sys.stderr, flush=True))
+    scene = load_scene(scene_source) if not isinstance(scene_source, Scene) else scene_source
+    settings = load_dem_settings(scene)
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    launch = Launch(threads=threads, mpi=mpi)
+    previous = read_record(out)
+    if previous.get("status") == "complete" and (raw_only or (out / "profiles.csv").is_file()):
+        progress(f"[{scene.name}] already complete in {out}")
+        return previous
+    earlier_wall = previous.get("wall_s", 0.0)
+    earlier_cpu = previous.get("cpu_s", 0.0)
+    started = time.monotonic()
+    cpu_before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    setup = ensure_generated(scene, out)
+    record = provenance(scene, setup, settings, out, launch)
+    for stale in ("profiles.csv", "timeseries.csv"):
+        (out / stale).unlink(missing_ok=True)
+
+    def costs() -> dict:
+        cpu_now = resource.getrusage(resource.RUSAGE_CHILDREN)
+        wall = time.monotonic() - started
+        loop_s, atom_steps = loop_totals([out / "log.settle.lammps", *segment_logs(out)])
+        return {"wall_s": earlier_wall + wall,
+                "cpu_s": earlier_cpu + (cpu_now.ru_utime - cpu_before.ru_utime) + (cpu_now.ru_stime - cpu_before.ru_stime),
+                "lammps_loop_s": loop_s, "atom_steps": atom_steps,
+                "atom_steps_per_s": atom_steps / loop_s if loop_s > 0 else None,
+                "restarts_used": max(0, len(segment_logs(out)) - 1)}
+
+    write_run_json({**record, "status": "running", **costs()}, out / "run.json")
+    try:
+        settle(out, setup, launch, progress)
+        record["layer_height_settled"] = settled_layer_height(out)
+        record["lammps_version"] = lammps_version(out)
+        flow(out, setup, settings, launch, progress)
+        if settings.diagnostics and not raw_only:
+            profiles, _ = write_contract(out)
+            record["slip_ratio"] = slip_ratio(profiles)
+    except Exception as err:
+        write_run_json({**record, "status": "failed", "error": str(err), **costs()}, out / "run.json")
+        raise
+    record.update(status="complete", outputs="raw" if raw_only or not settings.diagnostics else "contract",
+                  **costs())
+    write_run_json(record, out / "run.json")
+    return record
