@@ -44,6 +44,7 @@ def _load_scenes(patterns):
             )
         table[scene.name] = {
             "path": str(path),
+            "size_ratio": scene.size_ratio,
             "dem": scene.dem is not None,
             "continuum": scene.continuum is not None,
             "monodisperse": scene.monodisperse,
@@ -68,6 +69,33 @@ if set(RHEOLOGY_SCENES) - set(DEM_SCENES):
         f"config 'rheology': scenes {sorted(set(RHEOLOGY_SCENES) - set(DEM_SCENES))} must also be "
         "in 'scenes' and have a 'dem' section"
     )
+CALIBRATION = config.get("calibration")
+TRAINING_SCENES = CALIBRATION["training"] if CALIBRATION else []
+for name in TRAINING_SCENES:
+    if name not in SCENES or not (SCENES[name]["dem"] and SCENES[name]["continuum"]):
+        raise WorkflowError(
+            f"config 'calibration.training': {name!r} must be a scene of this run with dem and continuum"
+        )
+
+
+def scene_role(name):
+    if SCENES[name]["monodisperse"]:
+        return "check"
+    return "training" if name in TRAINING_SCENES else "held_back"
+
+
+def calibration_inputs(wildcards):
+    files = {
+        "scenes": [SCENES[name]["path"] for name in TRAINING_SCENES],
+        "dem_profiles": [f"{RESULTS}/{name}/dem/profiles.csv" for name in TRAINING_SCENES],
+        "dem_timeseries": [f"{RESULTS}/{name}/dem/timeseries.csv" for name in TRAINING_SCENES],
+        "dem_runs": [f"{RESULTS}/{name}/dem/run.json" for name in TRAINING_SCENES],
+    }
+    if RHEOLOGY_SCENES and CALIBRATION.get("measured_a", True):
+        files["rheology"] = f"{RESULTS}/validation/rheology_fit.csv"
+    return files
+
+
 FIGURES = ["f_L_profiles", "v_x_profiles", "ycom", "v_avg", "I_tau_profiles"]
 
 
@@ -111,14 +139,16 @@ def comparison_inputs(wildcards):
     return files
 
 
-def dem_inputs_for_continuum(wildcards):
-    """DEM files the continuum scene is prepared from (none for a continuum-only scene)."""
-    if not SCENES[wildcards.scene]["dem"]:
-        return {}
-    return {
-        "dem_profiles": f"{RESULTS}/{wildcards.scene}/dem/profiles.csv",
-        "dem_run": f"{RESULTS}/{wildcards.scene}/dem/run.json",
-    }
+def continuum_scene_inputs(wildcards):
+    """DEM files the continuum scene is prepared from (none for a continuum-only scene), and
+    the calibrated closure constants where the config calibrates."""
+    files = {}
+    if CALIBRATION:
+        files["calibration"] = f"{RESULTS}/validation/calibration.yaml"
+    if SCENES[wildcards.scene]["dem"]:
+        files["dem_profiles"] = f"{RESULTS}/{wildcards.scene}/dem/profiles.csv"
+        files["dem_run"] = f"{RESULTS}/{wildcards.scene}/dem/run.json"
+    return files
 
 
 def final_outputs():
@@ -132,4 +162,6 @@ def final_outputs():
     ]
     if RHEOLOGY_SCENES:
         spanning += [f"{RESULTS}/validation/rheology_fit.csv", f"{RESULTS}/validation/rheology_fit.png"]
+    if CALIBRATION:
+        spanning += [f"{RESULTS}/validation/calibration.yaml", f"{RESULTS}/validation/validation_metrics.csv"]
     return per_scene + spanning

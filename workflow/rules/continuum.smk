@@ -4,7 +4,7 @@
 
 rule continuum_scene:
     input:
-        unpack(dem_inputs_for_continuum),
+        unpack(continuum_scene_inputs),
         scene=scene_file,
     output:
         scene=f"{RESULTS}/{{scene}}/continuum/scene.yaml",

@@ -21,3 +21,46 @@ rule rheology_fit:
         "../../envs/continuum.yaml"
     script:
         "../scripts/rheology_fit.py"
+
+
+rule calibrate:
+    input:
+        unpack(calibration_inputs),
+    output:
+        calibration=f"{RESULTS}/validation/calibration.yaml",
+        trace=f"{RESULTS}/validation/calibration_trace.csv",
+    params:
+        training=TRAINING_SCENES,
+        max_evaluations=lambda wildcards: CALIBRATION.get("max_evaluations", 60),
+    log:
+        f"{RESULTS}/validation/logs/calibrate.log",
+    benchmark:
+        f"{RESULTS}/validation/benchmarks/calibrate.tsv"
+    threads: 1
+    resources:
+        mem_mb=2000,
+        runtime=120,
+    conda:
+        "../../envs/continuum.yaml"
+    script:
+        "../scripts/calibrate.py"
+
+
+rule validation_table:
+    input:
+        metrics=rules.collect_metrics.output.metrics,
+    output:
+        report(
+            f"{RESULTS}/validation/validation_metrics.csv",
+            caption="../report/validation_metrics.rst",
+            category="Validation",
+        ),
+    params:
+        roles=lambda wildcards: {name: scene_role(name) for name in SCENES},
+        size_ratios=lambda wildcards: {name: s["size_ratio"] for name, s in SCENES.items()},
+    log:
+        f"{RESULTS}/validation/logs/validation_table.log",
+    conda:
+        "../../envs/continuum.yaml"
+    script:
+        "../scripts/validation_table.py"

@@ -14,6 +14,19 @@ properties:
     type: array
     items: {type: string}
     default: []
+  calibration:
+    description: fit the drag c and the constant k on training scenes, freeze them for all others
+    type: object
+    properties:
+      training:
+        description: names of the training scenes (one or two; each with dem and continuum)
+        type: array
+        items: {type: string}
+        minItems: 1
+      measured_a: {type: boolean, default: true, description: "freeze a at its DEM-measured value (needs rheology)"}
+      max_evaluations: {type: integer, minimum: 4, default: 60}
+    required: [training]
+    additionalProperties: false
   results:
     description: folder that receives every output (SPEC layout below it)
     type: string

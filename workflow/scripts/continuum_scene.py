@@ -8,7 +8,9 @@ amount of material as the DEM layer:
 - layered arrangements (LSLS, LSL, ...): one sigmoid cannot hold several interfaces, so the
   DEM profile at t = 2 itself is used (already averaged over the bin width);
 - solid_volume_per_area (integral of phi dy) is taken from the DEM run record.
-The profile used is written to initial_fit.csv beside the scene, with the DEM data.
+Calibrated closure parameters (results/validation/calibration.yaml), where configured, are
+added under `params` unless the scene sets them itself. The profile used is written to
+initial_fit.csv beside the scene, with the DEM data.
 """
 import json
 import logging
@@ -49,39 +51,47 @@ def first_window(profiles: pd.DataFrame) -> pd.DataFrame:
     return window
 
 
-def main(scene_path, out_scene, out_initial, dem_profiles=None, dem_run=None):
+def prepare(scene_path, initial_csv, dem_profiles=None, dem_run=None, calibrated=None) -> dict:
+    """The continuum scene as a mapping; writes the initial profile used to initial_csv."""
     raw = yaml.safe_load(Path(scene_path).read_text())
     scene = load_scene(scene_path)
     raw["continuum"] = dict(raw.get("continuum") or {})
-    out_dir = Path(out_scene).parent
+    if calibrated:
+        raw["params"] = {**calibrated, **(raw.get("params") or {})}
     if dem_profiles is None:
-        pd.DataFrame({"y": [], "f_L_dem": [], "f_L_initial": []}).to_csv(out_initial, index=False)
+        pd.DataFrame({"y": [], "f_L_dem": [], "f_L": []}).to_csv(initial_csv, index=False)
         logging.info("continuum-only scene: run as given")
+        return raw
+    record = json.loads(Path(dem_run).read_text())
+    raw["continuum"]["solid_volume_per_area"] = float(record["solid_volume_per_area"])
+    window = first_window(pd.read_csv(dem_profiles))
+    y, f_dem = window["y"].to_numpy(), window["f_L"].to_numpy()
+    if scene.monodisperse:
+        f_initial = np.full_like(y, scene.f_large)
+    elif scene.initial.kind in ("lnb", "snb", "mixed"):
+        params = fit_sigmoid(y, f_dem, float(y.max()))
+        raw["initial"] = {"sigmoid": params}
+        f_initial = sigmoid(y, **params)
+        logging.info("sigmoid fitted to DEM t = %g: %s", window["t"].iloc[0], params)
     else:
-        record = json.loads(Path(dem_run).read_text())
-        raw["continuum"]["solid_volume_per_area"] = float(record["solid_volume_per_area"])
-        window = first_window(pd.read_csv(dem_profiles))
-        y, f_dem = window["y"].to_numpy(), window["f_L"].to_numpy()
-        if scene.monodisperse:
-            f_initial = np.full_like(y, scene.f_large)
-        elif scene.initial.kind in ("lnb", "snb", "mixed"):
-            params = fit_sigmoid(y, f_dem, float(y.max()))
-            raw["initial"] = {"sigmoid": params}
-            f_initial = sigmoid(y, **params)
-            logging.info("sigmoid fitted to DEM t = %g: %s", window["t"].iloc[0], params)
-        else:
-            raw["initial"] = {"profile_csv": "initial_fit.csv"}
-            f_initial = f_dem
-            logging.info("layered arrangement: DEM profile at t = %g used as the initial state",
-                         window["t"].iloc[0])
-        pd.DataFrame({"y": y, "f_L_dem": f_dem, "f_L_initial": f_initial, "f_L": f_initial}).to_csv(
-            out_initial, index=False, float_format="%.8g")
-    out_dir.mkdir(parents=True, exist_ok=True)
-    Path(out_scene).write_text(yaml.safe_dump(raw, sort_keys=False))
-    load_scene(out_scene)  # the derived scene must itself be valid
+        raw["initial"] = {"profile_csv": Path(initial_csv).name}  # beside the scene file
+        f_initial = f_dem
+        logging.info("layered arrangement: DEM profile at t = %g is the initial state", window["t"].iloc[0])
+    pd.DataFrame({"y": y, "f_L_dem": f_dem, "f_L": f_initial}).to_csv(initial_csv, index=False,
+                                                                       float_format="%.8g")
+    return raw
+
+
+def write_scene(raw: dict, path) -> None:
+    Path(path).parent.mkdir(parents=True, exist_ok=True)
+    Path(path).write_text(yaml.safe_dump(raw, sort_keys=False))
+    load_scene(path)  # the derived scene must itself be valid
 
 
 if __name__ == "__main__":
     logging.basicConfig(filename=snakemake.log[0], level=logging.INFO)
-    main(snakemake.input.scene, snakemake.output.scene, snakemake.output.initial,
-         snakemake.input.get("dem_profiles"), snakemake.input.get("dem_run"))
+    calibration = snakemake.input.get("calibration")
+    calibrated = yaml.safe_load(Path(calibration).read_text())["params"] if calibration else None
+    raw = prepare(snakemake.input.scene, snakemake.output.initial, snakemake.input.get("dem_profiles"),
+                  snakemake.input.get("dem_run"), calibrated)
+    write_scene(raw, snakemake.output.scene)

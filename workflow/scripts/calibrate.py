@@ -1,0 +1,101 @@
+"""Calibrate the closure constants the paper does not state, on training scenes only.
+
+The drag coefficient c and the constant k of v_seg ~ (1 - f_L)(1 + k f_L) / c are fitted by
+minimising, over the training scenes, the squared ycom error of both species (RMS over the DEM
+output times, as a fraction of the DEM layer height: the headline metric of the report), with
+the model run exactly as in the pipeline (DEM initial profile and amount of material). The
+stress anisotropy a, where the rheology fit exists, is frozen at its DEM-measured value
+first. Search: Nelder-Mead in (ln c, k) from the defaults. The frozen values go to
+calibration.yaml, which every scene's continuum run then uses (unless the scene sets them);
+held-back scenes never enter the fit.
+"""
+import logging
+import math
+import sys
+import tempfile
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import yaml
+from scipy.optimize import minimize
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+if "snakemake" in globals():
+    sys.path.insert(0, str(Path(snakemake.scriptdir).resolve()))
+    sys.path.insert(0, str(Path(snakemake.scriptdir).resolve().parents[1]))
+import compare  # noqa: E402
+import continuum_scene  # noqa: E402
+from continuum import run_scene  # noqa: E402
+
+
+def measured_a(rheology_csv):
+    if not rheology_csv:
+        return {}
+    fit = pd.read_csv(rheology_csv).set_index("parameter")
+    return {"a": float(fit.loc["a", "fitted"])}
+
+
+def ycom_objective(params, cases, workdir):
+    total = 0.0
+    for case in cases:
+        raw = dict(case["raw"], params={**case["raw"].get("params", {}), **params})
+        scene_path = Path(workdir) / case["name"] / "scene.yaml"
+        scene_path.write_text(yaml.safe_dump(raw, sort_keys=False))
+        out = scene_path.parent / "run"
+        record = run_scene(scene_path, out, warn=logging.warning)
+        if record["status"] == "failed":
+            return math.inf
+        found = compare.errors(pd.read_csv(out / "profiles.csv"), pd.read_csv(out / "timeseries.csv"),
+                               case["dem_profiles"], case["dem_series"], case["height"])
+        total += found["ycom_L"][0] ** 2 + found["ycom_S"][0] ** 2
+    return total
+
+
+def main(training, fixed, out_yaml, out_trace, max_evaluations=60):
+    trace = []
+    with tempfile.TemporaryDirectory() as workdir:
+        cases = []
+        for case in training:
+            folder = Path(workdir) / case["name"]
+            folder.mkdir()
+            raw = continuum_scene.prepare(case["scene"], folder / "initial_fit.csv", case["dem_profiles"],
+                                          case["dem_run"], fixed)
+            dem_profiles = pd.read_csv(case["dem_profiles"])
+            cases.append(dict(name=case["name"], raw=raw, dem_profiles=dem_profiles,
+                              dem_series=pd.read_csv(case["dem_timeseries"]),
+                              height=compare.layer_height(dem_profiles)))
+
+        def objective(x):
+            params = {"c": float(math.exp(x[0])), "k": float(x[1])}
+            if params["k"] <= -0.95:
+                return math.inf
+            value = ycom_objective(params, cases, workdir)
+            trace.append(dict(params, objective=value))
+            logging.info("c = %.4g, k = %.4g: objective %.4g", params["c"], params["k"], value)
+            return value
+
+        start = np.array([math.log(3.0), 0.0])
+        result = minimize(objective, start, method="Nelder-Mead",
+                          options={"maxfev": max_evaluations, "xatol": 1e-3, "fatol": 1e-7})
+    best = {"c": float(math.exp(result.x[0])), "k": float(result.x[1])}
+    rms = math.sqrt(result.fun / (2 * len(training)))
+    Path(out_yaml).write_text(yaml.safe_dump({
+        "params": {**fixed, **best},
+        "training": [case["name"] for case in training],
+        "fitted": sorted(best), "frozen_from_measurement": sorted(fixed),
+        "objective": "sum over training scenes of ycom_L and ycom_S errors squared (RMS over t / h)",
+        "ycom_rms_error": rms, "evaluations": int(result.nfev), "converged": bool(result.success),
+    }, sort_keys=False))
+    pd.DataFrame(trace).to_csv(out_trace, index=False, float_format="%.6g")
+
+
+if __name__ == "__main__":
+    logging.basicConfig(filename=snakemake.log[0], level=logging.INFO)
+    names = snakemake.params.training
+    inputs = snakemake.input
+    training = [dict(name=name, scene=inputs.scenes[i], dem_profiles=inputs.dem_profiles[i],
+                     dem_timeseries=inputs.dem_timeseries[i], dem_run=inputs.dem_runs[i])
+                for i, name in enumerate(names)]
+    main(training, measured_a(inputs.get("rheology")), snakemake.output.calibration, snakemake.output.trace,
+         snakemake.params.max_evaluations)
