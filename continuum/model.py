@@ -1,0 +1,211 @@
+"""Finite-volume semi-discretisation of the chute model in the mass coordinate (see ``grid``).
+
+Unknowns per cell j (cell averages over [j dm, (j+1) dm]): the mixture velocity v_j and the
+large-species fraction f_j. In the mass coordinate the equations of SPEC become
+
+    dv/dt = g sin(theta) + (1 / rho_p) d tau / dm                              (momentum)
+    df/dt = - dJ/dm,  J = phi f v_seg - phi^2 D df/dm                          (large species)
+
+with tau = mu(I) P gammadot / sqrt(gammadot^2 + eps^2) (regularised sign; eta = |tau| /
+|gammadot| becomes mu P / sqrt(gammadot^2 + eps^2), finite at rest), gammadot = phi dv/dm.
+J is the large solid volume flux relative to the mixture, so sum_j f_j dm (the large
+species' solid volume, integral of phi f_L dy) is conserved to round-off. The paper writes
+df/dt + d(v_seg f)/dy = d(D df/dy)/dy in a fixed y, which conserves integral f_L dy; the two
+agree where phi is uniform, and only the mass form conserves the amount of large solid.
+
+Faces: k = 0 (base: no slip via a mirrored ghost v = -v_0, no species flux),
+k = 1..N-1 (interior), k = N (free surface: tau = 0, no species flux). Every face flux is a
+function of its two neighbouring cells only, so the Jacobian is banded; it is built by
+finite differences of the face fluxes (two colourings per variable), and because the cell
+residual is a difference of face fluxes its columns telescope exactly as the residual does.
+
+The segregation flux is upwinded as  U+ f_lo (1 - f_hi) + U- f_hi (1 - f_lo), times
+(1 + k f_face), with U the mobility of ``segregation_velocity``: no large solid leaves a
+cell with f = 0 or enters a cell with f = 1, which keeps 0 <= f_L <= 1 (first order in dm).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Callable
+
+import numpy as np
+
+from .diffusivity import diffusivity, mixture_diameter
+from .dilatancy import g_of_f, solids_fraction
+from .friction import mu_of_I
+from .grid import MassGrid
+from .parameters import Parameters
+from .segregation_velocity import RHO_P, mobility
+
+FD_STEP = 1e-7  # relative finite-difference step of the Jacobian (about sqrt(machine eps))
+
+
+@dataclass(frozen=True)
+class Numerics:
+    cells: int = 200
+    rtol: float = 1e-6
+    atol: float = 1e-7
+    eps: float = 1e-4        # stress regularisation, in units of gammadot
+    phi_min: float = 0.1     # floor of phi_max - beta I (dilatancy bound near the free surface)
+    average: bool = True     # outputs are means of 20 snapshots over (t - 2, t], like DEM
+    first_step: float = 1e-3
+
+
+@dataclass
+class Constitutive:
+    """Local state from the velocity gradient in the mass coordinate (arrays of one shape)."""
+    phi: np.ndarray
+    inertial: np.ndarray
+    gammadot: np.ndarray
+    tau: np.ndarray
+    eta: np.ndarray
+
+
+class ChuteModel:
+    """Right-hand side and banded Jacobian of the semi-discrete chute equations.
+
+    solve_momentum False: v is prescribed by ``prescribed_velocity(t, y)`` (one-way mode).
+    solve_segregation False: f stays at ``fixed_f`` (monodisperse mode).
+    The state interleaves the solved variables per cell: [v_0, f_0, v_1, f_1, ...].
+    """
+
+    def __init__(self, grid: MassGrid, params: Parameters, size_ratio: float, theta: float,
+                 numerics: Numerics, solve_momentum: bool = True, solve_segregation: bool = True,
+                 fixed_f: np.ndarray | None = None,
+                 prescribed_velocity: Callable[[float, np.ndarray], np.ndarray] | None = None):
+        if not (solve_momentum or solve_segregation):
+            raise ValueError("nothing to solve: neither momentum nor segregation")
+        self.grid, self.p, self.r, self.theta, self.numerics = grid, params, size_ratio, theta, numerics
+        self.solve_momentum, self.solve_segregation = solve_momentum, solve_segregation
+        self.fixed_f = fixed_f
+        self.prescribed_velocity = prescribed_velocity
+        self.variables = tuple(name for name, on in (("v", solve_momentum), ("f", solve_segregation)) if on)
+        self.nvar = len(self.variables)
+        self.size = self.nvar * grid.cells
+        self.bandwidth = 2 * self.nvar - 1  # kl = ku in the interleaved ordering
+        self.p_faces = grid.pressure(grid.faces[:-1], theta, params.a)  # P > 0 on faces 0..N-1
+        self.p_centres = grid.pressure(grid.centres, theta, params.a)
+        self.source = np.array([math.sin(theta) if v == "v" else 0.0 for v in self.variables])[:, None]
+
+    # ---- state handling -------------------------------------------------------------------
+    def split(self, state: np.ndarray) -> dict[str, np.ndarray]:
+        """Solved variables of a state (..., nvar * N) as {name: (..., N)}."""
+        s = state.reshape(state.shape[:-1] + (self.grid.cells, self.nvar))
+        return {name: s[..., i] for i, name in enumerate(self.variables)}
+
+    def join(self, **fields: np.ndarray) -> np.ndarray:
+        return np.stack([fields[name] for name in self.variables], axis=-1).reshape(-1)
+
+    def fields(self, t: float, state: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(v, f) at the cell centres for one state, filling in the variables not solved."""
+        parts = self.split(state)
+        f = parts["f"] if self.solve_segregation else self.fixed_f
+        v = parts["v"] if self.solve_momentum else self._prescribed_on_cells(t, f)
+        return v, f
+
+    def fields_batch(self, times: np.ndarray, states: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(v, f) of a stack of states (k, size) -> two (k, N) arrays."""
+        if self.solve_momentum:
+            parts = self.split(states)
+            f = parts["f"] if self.solve_segregation else np.broadcast_to(self.fixed_f, parts["v"].shape)
+            return parts["v"], f
+        pairs = [self.fields(t, s) for t, s in zip(times, states)]  # prescribed v: one time at a time
+        return np.array([p[0] for p in pairs]), np.array([p[1] for p in pairs])
+
+    # ---- constitutive closure -------------------------------------------------------------
+    def constitutive(self, w, f, pressure) -> Constitutive:
+        """mu(I) rheology and dilatancy from w = dv/dm, f_L and P (broadcasting arrays)."""
+        p = self.p
+        x = np.abs(w) * mixture_diameter(f, self.r) / np.sqrt(pressure / RHO_P)
+        phi = solids_fraction(x, g_of_f(f, p.a0, p.a1), p.phi_max, p.beta, self.numerics.phi_min)
+        inertial = phi * x
+        gammadot = phi * w
+        friction_pressure = mu_of_I(inertial, p.mu_s, p.mu_m, p.I0) * pressure
+        regularised = np.sqrt(gammadot ** 2 + self.numerics.eps ** 2)
+        return Constitutive(phi, inertial, gammadot, friction_pressure * gammadot / regularised,
+                            friction_pressure / regularised)
+
+    def face_gradients(self, v):
+        """dv/dm on faces 0..N-1 (base face: no slip through the mirrored ghost -v_0)."""
+        lower = np.concatenate([-v[..., :1], v[..., :-1]], axis=-1)
+        return (v - lower) / self.grid.dm
+
+    def centre_state(self, v, f) -> Constitutive:
+        """Constitutive state at the cell centres (gradient: mean of the two faces; the top
+        cell reuses the face below it, the free surface carries no gradient of its own)."""
+        w = self.face_gradients(v)
+        w_centre = 0.5 * (w + np.concatenate([w[..., 1:], w[..., -1:]], axis=-1))
+        return self.constitutive(w_centre, f, self.p_centres)
+
+    # ---- one-way mode ----------------------------------------------------------------------
+    def _prescribed_on_cells(self, t: float, f: np.ndarray, iterations: int = 4) -> np.ndarray:
+        """Prescribed v at the cell heights, which themselves depend on phi(v): fixed point
+        started from the packing at rest (a fixed number of sweeps keeps the map smooth)."""
+        phi = g_of_f(f, self.p.a0, self.p.a1) * self.p.phi_max
+        for _ in range(iterations):
+            v = self.prescribed_velocity(t, self.grid.heights(phi)[1])
+            phi = self.centre_state(v, f).phi
+        return self.prescribed_velocity(t, self.grid.heights(phi)[1])
+
+    # ---- fluxes, right-hand side, Jacobian --------------------------------------------------
+    def face_fluxes(self, v, f) -> np.ndarray:
+        """Flux terms Phi (nvar, N + 1) such that d(state)/dt = source + Phi[:, 1:] - Phi[:, :-1]."""
+        n, dm = self.grid.cells, self.grid.dm
+        f_lower = np.concatenate([f[:1], f[:-1]])
+        local = self.constitutive(self.face_gradients(v), 0.5 * (f + f_lower), self.p_faces)
+        out = np.zeros((self.nvar, n + 1))
+        row = 0
+        if self.solve_momentum:
+            out[row, :n] = local.tau / (RHO_P * dm)
+            row += 1
+        if self.solve_segregation:
+            p = self.p
+            f_face = 0.5 * (f + f_lower)
+            u = mobility(local.phi, local.eta, self.r, self.theta, p)
+            carried = (np.maximum(u, 0.0) * f_lower * (1.0 - f) + np.minimum(u, 0.0) * f * (1.0 - f_lower))
+            diffusive = local.phi ** 2 * diffusivity(local.gammadot, f_face, self.r, p.b) * (f - f_lower) / dm
+            flux = local.phi * carried * (1.0 + p.k * f_face) - diffusive
+            out[row, 1:n] = -flux[1:] / dm  # faces 0 and N carry no species flux
+        return out
+
+    def rhs_fields(self, v, f) -> np.ndarray:
+        phi_flux = self.face_fluxes(v, f)
+        return (self.source + phi_flux[:, 1:] - phi_flux[:, :-1]).T.reshape(-1)
+
+    def rhs(self, t: float, state: np.ndarray) -> np.ndarray:
+        return self.rhs_fields(*self.fields(t, state))
+
+    def jacobian(self, t: float, state: np.ndarray) -> np.ndarray:
+        """Banded Jacobian in LAPACK gbtrf storage: shape (3 bw + 1, size), A[i, j] at
+        [2 bw + i - j, j]. In one-way mode the prescribed velocity is held fixed."""
+        n, bw = self.grid.cells, self.bandwidth
+        v, f = self.fields(t, state)
+        base = self.face_fluxes(v, f)
+        cells = np.arange(n)
+        ab = np.zeros((3 * bw + 1, self.size))
+        for a, name in enumerate(self.variables):
+            x = v if name == "v" else f
+            step = FD_STEP * (1.0 + np.abs(x))
+            for parity in (0, 1):
+                mask = cells % 2 == parity
+                bumped = x + np.where(mask, step, 0.0)
+                d_phi = (self.face_fluxes(bumped, f) if name == "v" else self.face_fluxes(v, bumped)) - base
+                # face k has neighbours k - 1 (below) and k (above); exactly one is bumped
+                per_cell = step[mask]
+                above = d_phi[:, :n][:, mask] / per_cell        # face k = j, bumped cell j above it
+                below = d_phi[:, 1:][:, mask] / per_cell        # face k = j + 1, bumped cell j below it
+                j = cells[mask]
+                col = j * self.nvar + a
+                for b in range(self.nvar):
+                    # row (j, b) gets below - above from cell j itself
+                    self._add(ab, j * self.nvar + b, col, below[b] - above[b])
+                    # row (j - 1, b): face j is its upper face (+); row (j + 1, b): face j + 1 its lower (-)
+                    has_lower = j >= 1
+                    self._add(ab, (j[has_lower] - 1) * self.nvar + b, col[has_lower], above[b][has_lower])
+                    has_upper = j <= n - 2
+                    self._add(ab, (j[has_upper] + 1) * self.nvar + b, col[has_upper], -below[b][has_upper])
+        return ab
+
+    def _add(self, ab, rows, cols, values):
+        ab[2 * self.bandwidth + rows - cols, cols] += values
