@@ -132,11 +132,12 @@ class ChuteModel:
         return (v - lower) / self.grid.dm
 
     def centre_state(self, v, f) -> Constitutive:
-        """Constitutive state at the cell centres (gradient: mean of the two faces; the top
-        cell reuses the face below it, the free surface carries no gradient of its own)."""
-        w = self.face_gradients(v)
-        w_centre = 0.5 * (w + np.concatenate([w[..., 1:], w[..., -1:]], axis=-1))
-        return self.constitutive(w_centre, f, self.p_centres)
+        """Constitutive state at the cell centres. The face values of w / sqrt(P) (what is
+        uniform in a steady layer, as I is) are averaged to the centres; the top cell, whose
+        upper face is the free surface with no gradient of its own, takes its lower face's."""
+        scaled = self.face_gradients(v) / np.sqrt(self.p_faces)
+        centre = np.concatenate([0.5 * (scaled[..., :-1] + scaled[..., 1:]), scaled[..., -1:]], axis=-1)
+        return self.constitutive(centre * np.sqrt(self.p_centres), f, self.p_centres)
 
     # ---- one-way mode ----------------------------------------------------------------------
     def _prescribed_on_cells(self, t: float, f: np.ndarray, iterations: int = 4) -> np.ndarray:
