@@ -1,0 +1,26 @@
+"""The stability suite (benchmarks/stability.py) in its reduced form: every case completes
+with the expected status, conserves the large volume, keeps 0 <= f_L <= 1 and stays finite."""
+from __future__ import annotations
+
+import importlib.util
+from pathlib import Path
+
+import pytest
+
+SUITE = Path(__file__).resolve().parents[2] / "benchmarks" / "stability.py"
+spec = importlib.util.spec_from_file_location("stability_suite", SUITE)
+stability = importlib.util.module_from_spec(spec)
+spec.loader.exec_module(stability)
+
+EXPECTED_STATUS = {"theta15": "at_rest", "theta40": "no_steady_state"}
+
+
+@pytest.mark.parametrize("name, what, scene", stability.load_cases(reduced=True),
+                         ids=[c[0] for c in stability.load_cases(reduced=True)])
+def test_reduced_stability_case(name, what, scene):
+    row = stability.run_case(name, what, scene)
+    assert row["completed"] and row["finite"]
+    assert row["status"] == EXPECTED_STATUS.get(name, "ok")
+    assert row["conservation_error"] < 1e-12
+    assert row["f_min"] >= -1e-10 and row["f_max"] <= 1 + 1e-10
+    assert row["diff_f"] < 0.1 and row["diff_vavg"] < 0.01
