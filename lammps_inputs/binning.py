@@ -18,13 +18,12 @@ y = z - base_reference_z (the mean top of the base spheres). Bins below y = 0 an
 above the free surface are dropped; the free surface is where phi, going up, first
 falls below half its bulk value (bulk: median phi of the bins above half the peak).
 
-Resumed runs write one file per invocation (segment); a window present in several
-segments is taken from the latest, which is the trajectory that went on to the end.
+Every LAMMPS invocation appends to profiles.chunk and timeseries.dat; a window written
+twice (by an invocation that was killed, then by the resumed one) keeps the later copy.
 """
 from __future__ import annotations
 
 import math
-import re
 from pathlib import Path
 
 import numpy as np
@@ -41,47 +40,40 @@ class BinningError(RuntimeError):
     """The raw LAMMPS outputs are missing or unreadable."""
 
 
-def _segment_files(out_dir: Path, stem: str, suffix: str) -> list[Path]:
-    pattern = re.compile(rf"^{stem}\.(\d+)\.{suffix}$")
-    found = [(int(m.group(1)), p) for p in out_dir.iterdir() if (m := pattern.match(p.name))]
-    return [p for _, p in sorted(found)]
-
-
 def read_chunk_file(path: Path, n_columns: int) -> dict[int, np.ndarray]:
-    """{timestep: (n_bins, n_columns) array of values} from a fix ave/chunk file; a block
-    cut short by an interrupted run is dropped."""
+    """{timestep: (n_bins, n_columns) window values} from a fix ave/chunk file written with
+    append by successive invocations; a block cut short by a killed invocation is skipped, and
+    a window written twice (before a kill and again after the resume) keeps the later copy."""
     blocks: dict[int, np.ndarray] = {}
-    lines = [line for line in path.read_text().splitlines() if line and not line.startswith("#")]
-    i = 0
-    while i < len(lines):
-        head = lines[i].split()
-        step, n_bins = int(head[0]), int(head[1])
-        rows = lines[i + 1:i + 1 + n_bins]
-        if len(rows) < n_bins:
-            break
-        table = np.array([row.split() for row in rows], dtype=float)
-        if table.shape[1] < 3 + n_columns:
-            break
-        blocks[step] = table[:, 3:3 + n_columns]
-        i += 1 + n_bins
+    step, n_bins, rows = None, 0, []
+
+    def close_block() -> None:
+        if step is not None and len(rows) == n_bins:
+            blocks[step] = np.array(rows, dtype=float)[:, 3:3 + n_columns]
+
+    for line in path.read_text().splitlines():
+        fields = line.split()
+        if not fields or line.startswith("#"):
+            continue
+        if len(fields) == 3:
+            close_block()
+            step, n_bins, rows = int(fields[0]), int(fields[1]), []
+        elif len(fields) == 3 + n_columns and step is not None:
+            rows.append(fields)
+        else:
+            step = None  # a line cut short: drop the block it belongs to
+    close_block()
     return blocks
 
 
-def read_time_file(path: Path) -> dict[int, np.ndarray]:
+def read_time_file(path: Path, n_values: int) -> dict[int, np.ndarray]:
+    """{timestep: values} from an appended fix ave/time file; later copies of a window win."""
     blocks = {}
     for line in path.read_text().splitlines():
-        if line and not line.startswith("#"):
-            values = line.split()
-            blocks[int(values[0])] = np.array(values[1:], dtype=float)
+        fields = line.split()
+        if len(fields) == 1 + n_values and not line.startswith("#"):
+            blocks[int(fields[0])] = np.array(fields[1:], dtype=float)
     return blocks
-
-
-def merged_segments(out_dir: Path, stem: str, suffix: str, reader) -> dict[int, np.ndarray]:
-    """Windows of all segments; for a window in several, the latest segment's value."""
-    merged: dict[int, np.ndarray] = {}
-    for path in _segment_files(out_dir, stem, suffix):
-        merged.update(reader(path))
-    return merged
 
 
 def sphere_fraction_below(height: np.ndarray, diameter: float) -> np.ndarray:
@@ -169,11 +161,15 @@ def bin_outputs(out_dir: str | Path) -> tuple[pd.DataFrame, pd.DataFrame]:
     out = Path(out_dir)
     setup = read_setup(out)
     columns = setup["bins"]["columns"]
-    chunks = merged_segments(out, "profiles", "chunk", lambda p: read_chunk_file(p, len(columns)))
-    series = merged_segments(out, "timeseries", "dat", read_time_file)
+    kinds = list(setup["species"])
+    raw_profiles, raw_series = out / "profiles.chunk", out / "timeseries.dat"
+    if not raw_profiles.is_file() or not raw_series.is_file():
+        raise BinningError(f"{out}: no raw LAMMPS window outputs (profiles.chunk, timeseries.dat); "
+                           "was the run made with dem.diagnostics false, or not started?")
+    chunks = read_chunk_file(raw_profiles, len(columns))
+    series = read_time_file(raw_series, len(kinds) + 1)
     if not chunks or not series:
-        raise BinningError(f"{out}: no raw LAMMPS window outputs (profiles.N.chunk, timeseries.N.dat); "
-                           "was the run made with dem.diagnostics false, or did it stop before t = 2?")
+        raise BinningError(f"{out}: the raw LAMMPS outputs hold no complete window yet (first at t = 2)")
     width, n_bins = setup["bins"]["width"], setup["bins"]["count"]
     spread = {k: spreading_matrix(n_bins, width, spec["diameter"]) for k, spec in setup["species"].items()}
     profiles = []
@@ -182,7 +178,6 @@ def bin_outputs(out_dir: str | Path) -> tuple[pd.DataFrame, pd.DataFrame]:
         if t is not None:
             frame = window_profile(chunks[step], setup, spread)
             profiles.append(frame.assign(source="dem", t=t))
-    kinds = list(setup["species"])
     rows = []
     for step in sorted(series):
         t = kept_time(step, setup)
@@ -202,7 +197,16 @@ def write_contract(out_dir: str | Path) -> tuple[pd.DataFrame, pd.DataFrame]:
     return profiles, series
 
 
-def slip_ratio(profiles: pd.DataFrame) -> float:
-    """Lowest-bin v_x over the largest v_x (the surface), in the last window."""
-    last = profiles[profiles["t"] == profiles["t"].max()].sort_values("y")
-    return float(last["v_x"].iloc[0] / last["v_x"].max())
+SLIP_WINDOWS = 5
+
+
+def slip(profiles: pd.DataFrame) -> dict[str, float]:
+    """Slip at the base at the end of the run, over the last few windows (one is noisy):
+    slip_ratio = lowest-bin v_x / surface (largest) v_x, and slip_ratio_at_y0 = v_x
+    extrapolated linearly to y = 0 from the lowest three bins, over the surface v_x."""
+    last_times = sorted(profiles["t"].unique())[-SLIP_WINDOWS:]
+    mean = profiles[profiles["t"].isin(last_times)].groupby("y")["v_x"].mean().sort_index()
+    surface = float(mean.max())
+    low = mean.iloc[:3]
+    slope, intercept = np.polyfit(low.index.to_numpy(), low.to_numpy(), 1)
+    return {"slip_ratio": float(mean.iloc[0]) / surface, "slip_ratio_at_y0": float(intercept) / surface}

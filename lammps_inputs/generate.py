@@ -2,10 +2,11 @@
 
 Writes into the output folder:
     chute.data      base and flowing spheres (atom_style sphere)
-    contact.in      pair style and the flat wall under the base (shared by both stages)
-    settle.in       settle at theta = 0, save settled.restart (t = 0)
-    flow.in         tilt to theta, bin inside LAMMPS, periodic restarts, run to t_end
-    dem_setup.json  what the runner and the binning need (counts, y = 0, bins, steps)
+    in.contact      pair style and the flat wall under the base (shared by both stages)
+    in.settle       settle at theta = 0, save settled.restart (t = 0)
+    in.chute        tilt to theta, bin inside LAMMPS, run to a given step, save a restart
+    dem_setup.json  what the runner and the binning need (counts, y = 0, bins, steps, and the
+                    scene fingerprint: a folder holding a run of another scene is cleared)
 
 Only what the scene needs is generated: one atom type for a single-species layer,
 no dump unless dem.snapshots_every is set, no binning fixes with dem.diagnostics false.
@@ -26,7 +27,9 @@ from .settings import (AVERAGING_WINDOW, SAMPLE_INTERVAL, DemSettings, default_t
 
 TEMPLATES = Path(__file__).with_name("templates")
 SETUP_FILE = "dem_setup.json"
-INPUT_FILES = ("chute.data", "contact.in", "settle.in", "flow.in")
+INPUT_FILES = ("chute.data", "in.contact", "in.settle", "in.chute")
+RUN_OUTPUTS = ("*.restart", "log.*.lammps", "profiles.chunk", "timeseries.dat", "snapshot.*.dump",
+               "profiles.csv", "timeseries.csv", "run.json")
 PARTICLE_DENSITY = 6.0 / math.pi  # small sphere mass 1
 NEIGHBOR_SKIN = 0.2
 
@@ -113,7 +116,7 @@ def contact_text(scene: Scene, settings: DemSettings) -> str:
         pair = f"pair_style      granular\npair_coeff      * * {model}"
         wall = f"fix             base_wall flow wall/gran granular {model} {wall_plane}"
     else:
-        gamma_n = hooke_damping(kn, settings.restitution, lightest_reduced_mass(scene))
+        gamma_n = hooke_damping(kn, settings.restitution, lightest_reduced_mass(scene, settings.size_spread))
         coeffs = f"{kn:.10g} {kt:.10g} {gamma_n:.10g} {settings.tangential_damping * gamma_n:.10g} {mu:.10g} 1"
         pair = f"pair_style      gran/hooke/history {coeffs}\npair_coeff      * *"
         wall = f"fix             base_wall flow wall/gran hooke/history {coeffs} {wall_plane}"
@@ -159,19 +162,41 @@ def diagnostics_text(scene: Scene, schedule: Schedule, bins: tuple[float, float,
         lines.append(f"variable        {column} atom {only_kind}({per_atom[quantity]})")
     lines.append(f"fix             profiles flow ave/chunk {averaging} bins "
                  + " ".join(f"v_{c}" for c in profile_columns(scene))
-                 + " norm none file profiles.${segment}.chunk")
+                 + " norm none append profiles.chunk")
     lines += [f"variable        ycom_{kind} equal xcm({group},z)-{base_reference_z:.10g}"
               for kind, group in groups.items()]
     lines.append(f"fix             series flow ave/time {averaging} "
-                 + " ".join(f"v_ycom_{kind}" for kind in groups) + " v_v_avg file timeseries.${segment}.dat")
+                 + " ".join(f"v_ycom_{kind}" for kind in groups) + " v_v_avg append timeseries.dat")
     return "\n".join(lines)
 
 
+def scene_fingerprint(scene: Scene) -> dict:
+    """What fixes the DEM inputs and their run (JSON-normalised, so it compares with a read-back)."""
+    return json.loads(json.dumps({
+        "name": scene.name, "size_ratio": scene.size_ratio, "f_large": scene.f_large,
+        "angle_deg": scene.angle_deg, "layer_height": scene.layer_height,
+        "initial": [scene.initial.kind, list(scene.initial.layers)], "t_end": scene.t_end,
+        "output_every": scene.output_every, "dem": dict(scene.dem or {})}))
+
+
+def clear_stale_run(out: Path, fingerprint: dict) -> None:
+    """Remove the run outputs of a different scene definition: its restarts must never be resumed."""
+    setup_file = out / SETUP_FILE
+    if not setup_file.is_file() or read_setup(out).get("scene_fingerprint") == fingerprint:
+        return
+    for pattern in RUN_OUTPUTS:
+        for path in out.glob(pattern):
+            path.unlink()
+
+
 def generate(scene: Scene, out_dir: str | Path) -> dict:
-    """Write the inputs for the scene into out_dir; return the setup record (also dem_setup.json)."""
+    """Write the inputs for the scene into out_dir; return the setup record (also dem_setup.json).
+    Deterministic: the same scene gives the same files, so regenerating keeps a run resumable."""
     settings = load_dem_settings(scene)
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
+    fingerprint = scene_fingerprint(scene)
+    clear_stale_run(out, fingerprint)
     packing = build_packing(scene, settings)
     schedule = make_schedule(scene, settings, packing.top_z - packing.base_reference_z)
     bins = bin_layout(scene, settings, packing)
@@ -183,7 +208,7 @@ def generate(scene: Scene, out_dir: str | Path) -> dict:
     if len(groups) == 2:
         group_lines = ["group           large_or_base type 2", "group           large subtract large_or_base base",
                        "group           large_or_base delete", "group           small type 1"]
-    settle = _InputTemplate((TEMPLATES / "settle.in").read_text()).substitute(
+    settle = _InputTemplate((TEMPLATES / "in.settle").read_text()).substitute(
         common, n_base=n_base, species_groups="\n".join(group_lines),
         t_settle=f"{schedule.settle * schedule.dt:.10g}", settle_steps=schedule.settle,
         base_reference_z=f"{packing.base_reference_z:.10g}")
@@ -193,16 +218,17 @@ def generate(scene: Scene, out_dir: str | Path) -> dict:
     if settings.snapshots_every:
         diagnostics.append(f"dump            snapshots all custom {_steps(settings.snapshots_every, schedule.dt)} "
                            "snapshot.*.dump id type diameter x y z vx vy vz")
-    flow = _InputTemplate((TEMPLATES / "flow.in").read_text()).substitute(
+    flow = _InputTemplate((TEMPLATES / "in.chute").read_text()).substitute(
         common, angle_deg=f"{scene.angle_deg:.10g}", diagnostics="\n".join(diagnostics),
-        restart_steps=schedule.restart_every, thermo_velocity="v_v_avg", end_steps=schedule.end)
+        thermo_velocity="v_v_avg")
     (out / "chute.data").write_text(data_file_text(scene, packing))
-    (out / "contact.in").write_text(contact_text(scene, settings))
-    (out / "settle.in").write_text(settle)
-    (out / "flow.in").write_text(flow)
+    (out / "in.contact").write_text(contact_text(scene, settings))
+    (out / "in.settle").write_text(settle)
+    (out / "in.chute").write_text(flow)
     lx, ly = settings.box
     setup = {
-        "scene": scene.name, "settings": settings.as_record(), "input_files": list(INPUT_FILES),
+        "scene": scene.name, "scene_fingerprint": fingerprint, "settings": settings.as_record(),
+        "input_files": list(INPUT_FILES),
         "species": {kind: {"diameter": species_diameters(scene)[kind], "count": packing.count(kind),
                            "group": group} for kind, group in groups.items()},
         "n_base": n_base, "base_diameter": packing.base_diameter,

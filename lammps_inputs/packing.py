@@ -1,11 +1,15 @@
 """Initial geometry: the frozen bumpy base and the flowing spheres on lattice planes above it.
 
-Base: a triangular lattice of (nearly) touching spheres of the largest flowing diameter
-d_b, spacing fitted to the periodic box, each centre raised by a random 0..base_jitter*d_b.
-The holes of a touching triangular lattice (radius 0.077 d_b) stop a small sphere up to
-r = 6.5, and the bumps are the size of the largest flowing sphere so neither species can
-slide over it as an ordered layer; a flat wall under the base (input generation) keeps
-anything that still falls through in the box. y = 0 is the mean top of the base spheres.
+Base (frozen spheres), two tiers, both disordered (a lattice base lets the layer slide or
+crystallise, SPEC):
+  carpet  a jammed layer of small spheres (d_s and 0.8 d_s, projected area fraction 0.82)
+          on the floor: its widest gap (0.32 d_s measured) stops every flowing sphere;
+  bumps   spheres of the largest flowing diameter d_L covering half the area on top of it,
+          each sunk by a random 0..base_jitter*d_L: roughness at the scale of the largest
+          sphere, with gaps the flowing spheres nest in, so no layer slides over it.
+A flat wall under the carpet (input generation) keeps anything in the box regardless.
+y = 0 is the mean height of the base's upper envelope (the highest base-sphere surface
+above each point of the plane, averaged over a 0.1 d grid).
 
 Flowing spheres sit on square lattice planes with 5% clearance (the paper's "cubic
 lattice, no initial contact"), with a random in-plane offset smaller than that
@@ -24,6 +28,11 @@ from continuum.scene import Scene, SceneError
 from .settings import DemSettings, species_diameters
 
 LATTICE_CLEARANCE = 1.05
+CARPET_COVERAGE = 0.82  # projected area fraction of the base carpet (random jammed discs: about 0.84)
+BUMP_COVERAGE = 0.5     # projected area fraction of the d_L bumps on it
+SURFACE_GRID = 0.1      # grid spacing for the mean base surface height
+BASE_RELAX_ITERATIONS = 500
+BASE_OVERLAP_TOLERANCE = 0.05  # base spheres never interact, so a small overlap among them is harmless
 
 
 class OverlapError(RuntimeError):
@@ -69,19 +78,61 @@ def species_counts(scene: Scene, settings: DemSettings) -> dict[str, int]:
     return counts
 
 
-def base_spheres(settings: DemSettings, d_base: float, rng: np.random.Generator) -> np.ndarray:
-    """Centres of the bumpy base: triangular lattice fitted to the box, random heights."""
+def relaxed_discs(diameters: np.ndarray, box: tuple[float, float], rng: np.random.Generator) -> np.ndarray:
+    """In-plane centres of discs placed at random in the periodic box and pushed apart until
+    no two overlap by more than BASE_OVERLAP_TOLERANCE of the largest diameter."""
+    lx, ly = box
+    xy = rng.random((diameters.size, 2)) * [lx, ly]
+    for _ in range(BASE_RELAX_ITERATIONS):
+        pairs = cKDTree(xy, boxsize=[lx, ly]).query_pairs(r=float(diameters.max()), output_type="ndarray")
+        i, j = pairs[:, 0], pairs[:, 1]
+        delta = xy[i] - xy[j]
+        delta -= [lx, ly] * np.round(delta / [lx, ly])
+        dist = np.maximum(np.linalg.norm(delta, axis=1), 1e-9)
+        overlap = (diameters[i] + diameters[j]) / 2.0 - dist
+        pushing = overlap > 0
+        if not pushing.any() or overlap.max() < BASE_OVERLAP_TOLERANCE * diameters.max():
+            break
+        push = (0.5 * overlap[pushing] / dist[pushing])[:, None] * delta[pushing]
+        moves = np.zeros_like(xy)
+        np.add.at(moves, i[pushing], push)
+        np.add.at(moves, j[pushing], -push)
+        xy = (xy + moves) % [lx, ly]
+    return xy
+
+
+def base_spheres(settings: DemSettings, d_small: float, d_large: float,
+                 rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
+    """(centres, diameters) of the base: a jammed carpet of d_s and 0.8 d_s spheres on the
+    floor, under bumps of d_L spheres covering half the area, sunk by random depths."""
     lx, ly = settings.box
-    # nearest fit, not floor: base spheres may overlap each other (frozen, never interacting),
-    # which only makes the holes smaller; an odd row count leaves one unstaggered seam row
-    nx = max(1, round(lx / d_base))
-    ny = max(2, round(ly / (d_base * math.sqrt(3.0) / 2.0)))
-    ax, ay = lx / nx, ly / ny
-    i, j = np.meshgrid(np.arange(nx), np.arange(ny), indexing="ij")
-    x = (i + 0.5 * (j % 2)).ravel() * ax
-    y = j.ravel() * ay
-    z = d_base / 2.0 + settings.base_jitter * d_base * rng.random(x.size)
-    return np.column_stack([x, y, z])
+    n_carpet = math.ceil(CARPET_COVERAGE * lx * ly / (math.pi / 4 * (0.9 * d_small) ** 2))
+    carpet_d = np.where(rng.random(n_carpet) < 0.5, d_small, 0.8 * d_small)
+    carpet = np.column_stack([relaxed_discs(carpet_d, settings.box, rng), carpet_d / 2.0])
+    n_bumps = math.ceil(BUMP_COVERAGE * lx * ly / (math.pi / 4 * d_large ** 2))
+    bump_d = np.full(n_bumps, d_large)
+    bump_z = d_small + d_large / 2.0 - settings.base_jitter * d_large * rng.random(n_bumps)
+    bumps = np.column_stack([relaxed_discs(bump_d, settings.box, rng), bump_z])
+    return np.vstack([carpet, bumps]), np.concatenate([carpet_d, bump_d])
+
+
+def base_surface_height(centres: np.ndarray, diameters: np.ndarray, box: tuple[float, float]) -> float:
+    """Mean height of the base's upper envelope (highest sphere surface above each point)."""
+    lx, ly = box
+    grid = np.stack(np.meshgrid(np.arange(0, lx, SURFACE_GRID), np.arange(0, ly, SURFACE_GRID)), -1).reshape(-1, 2)
+    tree = cKDTree(centres[:, :2] % [lx, ly], boxsize=[lx, ly])
+    reach = tree.query_ball_point(grid, r=float(diameters.max()) / 2.0)
+    heights = np.zeros(len(grid))
+    for k, near in enumerate(reach):
+        if near:
+            near = np.asarray(near)
+            delta = centres[near, :2] - grid[k]
+            delta -= [lx, ly] * np.round(delta / [lx, ly])
+            cap_sq = (diameters[near] / 2.0) ** 2 - np.sum(delta ** 2, axis=1)
+            inside = cap_sq >= 0
+            if inside.any():
+                heights[k] = np.max(centres[near, 2][inside] + np.sqrt(cap_sq[inside]))
+    return float(heights.mean())
 
 
 def layer_blocks(scene: Scene, counts: dict[str, int]) -> list[tuple[str, int]]:
@@ -110,8 +161,8 @@ def layer_blocks(scene: Scene, counts: dict[str, int]) -> list[tuple[str, int]]:
 class _PlaneBuilder:
     """Stacks square-lattice planes of one species each, fitted to the periodic box."""
 
-    def __init__(self, box: tuple[float, float], floor_z: float, rng: np.random.Generator):
-        self.box, self.rng = box, rng
+    def __init__(self, box: tuple[float, float], floor_z: float, size_spread: float, rng: np.random.Generator):
+        self.box, self.size_spread, self.rng = box, size_spread, rng
         self.top_z = floor_z  # top of the highest sphere placed so far
         self.points: list[np.ndarray] = []
         self.kinds: list[str] = []
@@ -119,10 +170,14 @@ class _PlaneBuilder:
 
     def sites(self, diameter: float) -> int:
         lx, ly = self.box
-        return fitted_count(lx, LATTICE_CLEARANCE * diameter) * fitted_count(ly, LATTICE_CLEARANCE * diameter)
+        spacing = LATTICE_CLEARANCE * diameter * (1.0 + self.size_spread)
+        return fitted_count(lx, spacing) * fitted_count(ly, spacing)
 
     def add_plane(self, kind: str, diameter: float, n: int) -> None:
+        """n spheres of nominal `diameter` (spread by size_spread) on one plane; spacing for the largest."""
         lx, ly = self.box
+        nominal = diameter
+        diameter = nominal * (1.0 + self.size_spread)
         nx, ny = fitted_count(lx, LATTICE_CLEARANCE * diameter), fitted_count(ly, LATTICE_CLEARANCE * diameter)
         ax, ay = lx / nx, ly / ny
         chosen = self.rng.choice(nx * ny, size=n, replace=False)
@@ -134,7 +189,7 @@ class _PlaneBuilder:
         z = np.full(n, self.top_z + (LATTICE_CLEARANCE - 0.5) * diameter)
         self.points.append(np.column_stack([x % lx, y % ly, z]))
         self.kinds += [kind] * n
-        self.diameters += [diameter] * n
+        self.diameters += list(nominal * (1.0 + self.size_spread * (2.0 * self.rng.random(n) - 1.0)))
         self.top_z = z[0] + diameter / 2.0
 
     def add_block(self, kind: str, diameter: float, n: int) -> None:
@@ -149,9 +204,9 @@ def build_packing(scene: Scene, settings: DemSettings) -> Packing:
     rng = np.random.default_rng(settings.seed)
     diameters = species_diameters(scene)
     d_base = max(diameters.values())
-    base = base_spheres(settings, d_base, rng)
+    base, base_diameters = base_spheres(settings, min(diameters.values()), d_base, rng)
     counts = species_counts(scene, settings)
-    builder = _PlaneBuilder(settings.box, float(base[:, 2].max() + d_base / 2.0), rng)
+    builder = _PlaneBuilder(settings.box, float((base[:, 2] + base_diameters / 2.0).max()), settings.size_spread, rng)
     if len(counts) > 1 and scene.initial.kind == "mixed":
         # interleave plane by plane, always adding the species furthest behind its total,
         # so every height holds both species in the global proportion
@@ -166,11 +221,11 @@ def build_packing(scene: Scene, settings: DemSettings) -> Packing:
             builder.add_block(kind, diameters[kind], n)
     packing = Packing(
         species=np.array(["B"] * len(base) + builder.kinds),
-        diameter=np.concatenate([np.full(len(base), d_base), builder.diameters]),
+        diameter=np.concatenate([base_diameters, builder.diameters]),
         position=np.vstack([base] + builder.points),
         box=settings.box,
         base_diameter=d_base,
-        base_reference_z=float(base[:, 2].mean() + d_base / 2.0),
+        base_reference_z=base_surface_height(base, base_diameters, settings.box),
         top_z=builder.top_z,
     )
     check_no_overlaps(packing)

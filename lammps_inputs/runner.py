@@ -24,8 +24,8 @@ from typing import Callable
 from continuum.contract import write_run_json
 from continuum.scene import Scene, load_scene
 
-from .binning import slip_ratio, write_contract
-from .generate import INPUT_FILES, SETUP_FILE, generate, read_setup
+from .binning import slip, write_contract
+from .generate import INPUT_FILES, SETUP_FILE, generate, read_setup, scene_fingerprint
 from .lammps_env import lmp_binary, mpiexec, subprocess_env
 from .settings import load_dem_settings
 
@@ -69,6 +69,9 @@ class StageWatch:
     last_time: float | None = None
     in_thermo: bool = False
     errors: list[str] = field(default_factory=list)
+
+    def begin_invocation(self) -> None:
+        self.errors, self.in_thermo, self.last_time = [], False, None
 
     def line(self, text: str) -> str | None:
         """Process one screen line; return a failure message to stop the run, or None."""
@@ -118,6 +121,7 @@ class StageWatch:
 def run_lammps(out: Path, launch: Launch, args: list[str], watch: StageWatch, log_name: str) -> None:
     """Run one LAMMPS stage in out; raise DemRunError with the reason if it fails."""
     cmd = launch.command("-in", args[0], "-log", log_name, "-nocite", *args[1:])
+    where = out / log_name if log_name != "none" else out
     # own process group: a failure, Ctrl-C or SIGTERM of the runner stops mpiexec and its ranks too
     proc = subprocess.Popen(cmd, cwd=out, env=subprocess_env(launch.threads), stdout=subprocess.PIPE,
                             stderr=subprocess.STDOUT, text=True, bufsize=1, start_new_session=True)
@@ -139,7 +143,7 @@ def run_lammps(out: Path, launch: Launch, args: list[str], watch: StageWatch, lo
         raise DemRunError(failure)
     if proc.returncode != 0 or watch.errors:
         detail = "; ".join(watch.errors) or f"exit status {proc.returncode}"
-        raise DemRunError(f"{watch.stage}: LAMMPS failed ({detail}); see {out / log_name}")
+        raise DemRunError(f"{watch.stage}: LAMMPS failed ({detail}); see the log in {where}")
 
 
 def restart_step(path: Path) -> int:
@@ -156,8 +160,7 @@ def prune_restarts(out: Path) -> None:
         old.unlink(missing_ok=True)
 
 
-def segment_logs(out: Path) -> list[Path]:
-    return sorted(out.glob("log.flow.*.lammps"), key=lambda p: int(p.name.split(".")[2]))
+LOGS = ("log.settle.lammps", "log.flow.lammps")
 
 
 def loop_totals(logs: list[Path]) -> tuple[float, int]:
@@ -171,11 +174,11 @@ def loop_totals(logs: list[Path]) -> tuple[float, int]:
 
 
 def lammps_version(out: Path) -> str | None:
-    for log in [out / "log.settle.lammps", *segment_logs(out)]:
-        if log.is_file():
-            for text in log.read_text(errors="replace").splitlines()[:3]:
-                if match := VERSION_LINE.match(text):
-                    return match.group(1)
+    log = out / "log.settle.lammps"  # the flow stage opens its log after the banner
+    if log.is_file():
+        for text in log.read_text(errors="replace").splitlines()[:3]:
+            if match := VERSION_LINE.match(text):
+                return match.group(1)
     return None
 
 
@@ -188,25 +191,13 @@ def settled_layer_height(out: Path) -> float | None:
     return None
 
 
-def scene_fingerprint(scene: Scene) -> dict:
-    """What fixes the DEM inputs: a folder generated for another scene is not reused."""
-    return {"name": scene.name, "size_ratio": scene.size_ratio, "f_large": scene.f_large,
-            "angle_deg": scene.angle_deg, "layer_height": scene.layer_height,
-            "initial": [scene.initial.kind, list(scene.initial.layers)], "t_end": scene.t_end,
-            "output_every": scene.output_every, "dem": dict(scene.dem or {})}
-
-
 def ensure_generated(scene: Scene, out: Path) -> dict:
-    """Inputs for the scene in out: generated if missing; refused if they belong to another scene."""
-    fingerprint_file = out / "scene_fingerprint.json"
-    fingerprint = json.loads(json.dumps(scene_fingerprint(scene)))
+    """Inputs for the scene in out: reused where they were generated for this very scene."""
     if (out / SETUP_FILE).is_file() and all((out / f).is_file() for f in INPUT_FILES):
-        if fingerprint_file.is_file() and json.loads(fingerprint_file.read_text()) != fingerprint:
-            raise DemRunError(f"{out} holds a DEM run of a different scene definition; use an empty folder")
-        return read_setup(out)
-    setup = generate(scene, out)
-    fingerprint_file.write_text(json.dumps(fingerprint, indent=2) + "\n")
-    return setup
+        setup = read_setup(out)
+        if setup.get("scene_fingerprint") == scene_fingerprint(scene):
+            return setup
+    return generate(scene, out)
 
 
 def settle(out: Path, setup: dict, launch: Launch, progress: Callable[[str], None]) -> None:
@@ -214,31 +205,36 @@ def settle(out: Path, setup: dict, launch: Launch, progress: Callable[[str], Non
         return
     steps = setup["schedule"]["settle_steps"]
     watch = StageWatch("settle", steps * setup["schedule"]["dt"], setup["n_atoms"], progress)
-    run_lammps(out, launch, ["settle.in"], watch, "log.settle.lammps")
+    run_lammps(out, launch, ["in.settle"], watch, "log.settle.lammps")
     (out / "settled.partial.restart").replace(out / "settled.restart")
 
 
-def flow(out: Path, setup: dict, settings, launch: Launch, progress: Callable[[str], None]) -> None:
-    """Run (or resume) the flow stage to t_end. A restart file LAMMPS cannot read (cut short by
-    a kill) is removed and the one before it is used."""
-    end = setup["schedule"]["end_steps"]
-    dt = setup["schedule"]["dt"]
+def flow(out: Path, setup: dict, settings, launch: Launch, progress: Callable[[str], None]) -> bool:
+    """Run the flow stage to t_end, one LAMMPS invocation per restart interval, each starting
+    from the latest restart file. Returns whether it resumed an earlier, interrupted run.
+    A restart file LAMMPS cannot read (cut short by a kill) is removed and the one before used."""
+    schedule = setup["schedule"]
+    end, every, dt = schedule["end_steps"], schedule["restart_steps"], schedule["dt"]
+    watch = StageWatch("flow", end * dt, setup["n_atoms"], progress,
+                       flow_check=(settings.flow_check_time, settings.min_flow_velocity)
+                       if settings.min_flow_velocity > 0 else None)
+    resumed = bool(flow_restarts(out))
+    if resumed:
+        progress(f"[flow] resuming from {flow_restarts(out)[-1].name} "
+                 f"(t = {restart_step(flow_restarts(out)[-1]) * dt:g})")
     while True:
         restarts = flow_restarts(out)
-        if restarts and restart_step(restarts[-1]) >= end:
-            return
+        current = restart_step(restarts[-1]) if restarts else 0
+        if current >= end:
+            return resumed
         start = restarts[-1] if restarts else out / "settled.restart"
-        segment = len(segment_logs(out))
-        watch = StageWatch(f"flow segment {segment}", end * dt, setup["n_atoms"], progress,
-                           flow_check=(settings.flow_check_time, settings.min_flow_velocity)
-                           if settings.min_flow_velocity > 0 else None)
-        if restarts:
-            progress(f"[flow] resuming from {start.name} (t = {restart_step(start) * dt:g})")
+        stop = min(end, (current // every + 1) * every)
+        watch.begin_invocation()
         try:
-            run_lammps(out, launch, ["flow.in", "-var", "restart_file", start.name, "-var", "segment", str(segment)],
-                       watch, f"log.flow.{segment}.lammps")
+            run_lammps(out, launch, ["in.chute", "-var", "restart_file", start.name, "-var", "stop", str(stop)],
+                       watch, "none")
         except DemRunError as err:
-            unreadable = any("restart" in e.lower() for e in watch.errors) and watch.first_time is None
+            unreadable = any("restart" in e.lower() for e in watch.errors) and watch.last_time is None
             if restarts and unreadable:
                 progress(f"[flow] {start.name} is unreadable ({err}); falling back to the one before")
                 start.unlink()
@@ -246,7 +242,6 @@ def flow(out: Path, setup: dict, settings, launch: Launch, progress: Callable[[s
             raise
         finally:
             prune_restarts(out)
-        return
 
 
 def read_record(out: Path) -> dict:
@@ -276,7 +271,7 @@ def rebin(out_dir: str | Path) -> dict:
     profiles, _ = write_contract(out)
     record = read_record(out)
     if record:
-        record.update(slip_ratio=slip_ratio(profiles), outputs="contract")
+        record.update(**slip(profiles), outputs="contract")
         write_run_json(record, out / "run.json")
     return record
 
@@ -300,28 +295,29 @@ def run_scene(scene_source, out_dir: str | Path, threads: int = 1, mpi: int = 1,
     cpu_before = resource.getrusage(resource.RUSAGE_CHILDREN)
     setup = ensure_generated(scene, out)
     record = provenance(scene, setup, settings, out, launch)
+    record["restarts_used"] = previous.get("restarts_used", 0)
     for stale in ("profiles.csv", "timeseries.csv"):
         (out / stale).unlink(missing_ok=True)
 
     def costs() -> dict:
         cpu_now = resource.getrusage(resource.RUSAGE_CHILDREN)
         wall = time.monotonic() - started
-        loop_s, atom_steps = loop_totals([out / "log.settle.lammps", *segment_logs(out)])
+        loop_s, atom_steps = loop_totals([out / name for name in LOGS])
         return {"wall_s": earlier_wall + wall,
                 "cpu_s": earlier_cpu + (cpu_now.ru_utime - cpu_before.ru_utime) + (cpu_now.ru_stime - cpu_before.ru_stime),
                 "lammps_loop_s": loop_s, "atom_steps": atom_steps,
-                "atom_steps_per_s": atom_steps / loop_s if loop_s > 0 else None,
-                "restarts_used": max(0, len(segment_logs(out)) - 1)}
+                "atom_steps_per_s": atom_steps / loop_s if loop_s > 0 else None}
 
     write_run_json({**record, "status": "running", **costs()}, out / "run.json")
     try:
         settle(out, setup, launch, progress)
         record["layer_height_settled"] = settled_layer_height(out)
         record["lammps_version"] = lammps_version(out)
-        flow(out, setup, settings, launch, progress)
+        if flow(out, setup, settings, launch, progress):
+            record["restarts_used"] += 1
         if settings.diagnostics and not raw_only:
             profiles, _ = write_contract(out)
-            record["slip_ratio"] = slip_ratio(profiles)
+            record.update(slip(profiles))
     except Exception as err:
         write_run_json({**record, "status": "failed", "error": str(err), **costs()}, out / "run.json")
         raise

@@ -40,6 +40,7 @@ class DemSettings:
     flow_check_time: float
     thermo_every: float
     diagnostics: bool
+    size_spread: float
 
     def as_record(self) -> dict[str, Any]:
         return asdict(self)
@@ -74,9 +75,16 @@ def species_diameters(scene: Scene) -> dict[str, float]:
     return {"S": 1.0, "L": scene.size_ratio}
 
 
-def lightest_reduced_mass(scene: Scene) -> float:
-    """Reduced mass of the shortest contact: two spheres of the smallest flowing species."""
-    d_min = min(species_diameters(scene).values())
+def default_size_spread(scene: Scene) -> float:
+    """A single-species layer gets a +-10% uniform diameter spread: equal spheres in a small
+    periodic box crystallise and then slide (seen here: 6 d box, 25 deg, ordered at t ~ 160,
+    v_avg doubled). Two species of r >= 1.25 do not, and keep their exact sizes."""
+    return 0.1 if len(species_diameters(scene)) == 1 else 0.0
+
+
+def lightest_reduced_mass(scene: Scene, size_spread: float) -> float:
+    """Reduced mass of the shortest contact: two of the smallest spheres of the smallest species."""
+    d_min = min(species_diameters(scene).values()) * (1.0 - size_spread)
     return d_min ** 3 / 2.0  # m = d^3 with rho_p = 6/pi
 
 
@@ -140,7 +148,9 @@ def load_dem_settings(scene: Scene) -> DemSettings:
     restitution = _number(scene, raw, "restitution", 0.88, lambda v: 0 < v < 1, "0 < restitution < 1")
     tangential_damping = _number(scene, raw, "tangential_damping", 0.5, lambda v: 0 <= v <= 1,
                                  "0 <= tangential_damping <= 1, as a fraction of the normal damping")
-    t_c = contact_time(kn, restitution, lightest_reduced_mass(scene))
+    size_spread = _number(scene, raw, "size_spread", default_size_spread(scene), lambda v: 0 <= v <= 0.3,
+                          "0 <= size_spread <= 0.3: diameters uniform in d (1 -+ size_spread)")
+    t_c = contact_time(kn, restitution, lightest_reduced_mass(scene, size_spread))
     auto_dt = SAMPLE_INTERVAL / math.ceil(SAMPLE_INTERVAL / (t_c / STEPS_PER_CONTACT))
     dt = _number(scene, raw, "dt", auto_dt, lambda v: 0 < v <= t_c / 10,
                  f"0 < dt <= t_c / 10 = {t_c / 10:.3g} (contact time t_c = {t_c:.3g})")
@@ -167,9 +177,9 @@ def load_dem_settings(scene: Scene) -> DemSettings:
                                "0.3 <= packing_fraction <= 0.74 (settled volume fraction used to size the layer)")
     base_jitter = _number(scene, raw, "base_jitter", 0.3, lambda v: 0 <= v <= 0.5,
                           "0 <= base_jitter <= 0.5, base height spread in base diameters")
-    min_flow_velocity = _number(scene, raw, "min_flow_velocity", 0.1, lambda v: v >= 0,
+    min_flow_velocity = _number(scene, raw, "min_flow_velocity", 0.02, lambda v: v >= 0,
                                 "min_flow_velocity >= 0, in (g d)^1/2 (0 disables the check)")
-    flow_check_time = _number(scene, raw, "flow_check_time", min(scene.t_end, 20.0), lambda v: v > 0,
+    flow_check_time = _number(scene, raw, "flow_check_time", min(scene.t_end, 40.0), lambda v: v > 0,
                               "flow_check_time > 0: time after the tilt by which the layer must flow")
     thermo_every = _number(scene, raw, "thermo_every", 1.0, lambda v: _is_multiple(v, dt),
                            "a positive multiple of dt (progress and NaN-check interval)")
@@ -179,5 +189,5 @@ def load_dem_settings(scene: Scene) -> DemSettings:
         t_settle=t_settle, restart_every=restart_every, snapshots_every=snapshots_every,
         bin_width=bin_width, packing_fraction=packing_fraction, base_jitter=base_jitter,
         min_flow_velocity=min_flow_velocity, flow_check_time=flow_check_time,
-        thermo_every=thermo_every, diagnostics=diagnostics,
+        thermo_every=thermo_every, diagnostics=diagnostics, size_spread=size_spread,
     )

@@ -1,0 +1,96 @@
+"""No LAMMPS: dem: validation, packing (counts, overlaps, periodic fit), generated inputs, kernels."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from continuum.scene import SceneError, load_scene
+from lammps_inputs import generate, load_dem_settings, run_scene
+from lammps_inputs.binning import spreading_matrix, sphere_fraction_below
+from lammps_inputs.packing import OverlapError, Packing, build_packing, check_no_overlaps
+from lammps_inputs.settings import contact_time, hooke_damping, restitution_of_pair
+
+from .conftest import tiny_scene
+
+
+@pytest.mark.parametrize("field, value", [
+    ("box", [2, 20]), ("box", "big"), ("seed", -1), ("contact", "hertz"), ("dt", 0.01),
+    ("dt", 0.00015), ("restart_every", 3), ("bin_width", 0), ("base_jitter", 2), ("wall", True),
+    ("diagnostics", "yes"), ("restitution", 1.5),
+])
+def test_invalid_dem_field_fails_before_lammps_naming_the_field(tmp_path, field, value):
+    scene = tiny_scene(dem={field: value})
+    with pytest.raises(SceneError, match=rf"dem\.{field}"):
+        run_scene(scene, tmp_path / "out")
+    assert not (tmp_path / "out").exists()  # nothing generated, LAMMPS never started
+
+
+@pytest.mark.parametrize("r, f_large, initial", [
+    (2.0, 0.5, "lnb"), (1.5, 0.25, "snb"), (3.0, 0.75, "mixed"), (1.5, 0.5, "LSLS"), (2.5, 0.5, "LSL"),
+    (1.0, 0.0, "mixed"), (2.0, 1.0, "lnb"),
+])
+def test_packing_has_target_composition_and_no_overlaps(r, f_large, initial):
+    scene = load_scene(tiny_scene(size_ratio=r, f_large=f_large, initial=initial, dem={"box": [10, 9.3]}))
+    packing = build_packing(scene, load_dem_settings(scene))  # raises OverlapError on any overlap
+    if r > 1.0:
+        assert packing.f_large_achieved == pytest.approx(f_large, abs=0.03)
+    flowing = packing.species != "B"
+    assert (packing.position[flowing, 2] > packing.base_reference_z - packing.base_diameter).all()
+    assert (packing.position[:, :2] >= 0).all() and (packing.position[:, 0] < 10).all()
+
+
+def test_layer_order_follows_the_arrangement():
+    for initial, low, high in [("lnb", "L", "S"), ("snb", "S", "L")]:
+        scene = load_scene(tiny_scene(initial=initial))
+        packing = build_packing(scene, load_dem_settings(scene))
+        z = packing.position[:, 2]
+        assert z[packing.species == low].mean() < z[packing.species == high].mean()
+
+
+def test_overlap_across_the_periodic_boundary_is_caught():
+    packing = Packing(species=np.array(["S", "S"]), diameter=np.array([1.0, 1.0]),
+                      position=np.array([[0.2, 3.0, 5.0], [5.6, 3.0, 5.0]]), box=(6.0, 6.0),
+                      base_diameter=1.0, base_reference_z=0.0, top_z=5.5)
+    with pytest.raises(OverlapError, match="atoms 1 .* and 2"):
+        check_no_overlaps(packing)
+
+
+def test_monodisperse_input_has_one_atom_type_and_no_species_split(tmp_path):
+    scene = load_scene(tiny_scene(size_ratio=1.0, f_large=0.0, initial="mixed"))
+    generate(scene, tmp_path)
+    assert "1 atom types" in (tmp_path / "chute.data").read_text()
+    chute = (tmp_path / "in.chute").read_text()
+    assert "type==" not in chute and "ycom_L" not in chute and "dump" not in chute
+    assert "group           large" not in (tmp_path / "in.settle").read_text()
+
+
+def test_bidisperse_input_bins_both_species_and_dumps_only_on_request(tmp_path):
+    scene = load_scene(tiny_scene(dem={"snapshots_every": 1.0}))
+    generate(scene, tmp_path)
+    chute = (tmp_path / "in.chute").read_text()
+    assert "2 atom types" in (tmp_path / "chute.data").read_text()
+    assert "v_volume_L" in chute and "v_ycom_S" in chute and "dump            snapshots" in chute
+
+
+def test_generation_is_deterministic(tmp_path):
+    scene = load_scene(tiny_scene())
+    generate(scene, tmp_path / "a")
+    generate(scene, tmp_path / "b")
+    for name in ("chute.data", "in.chute", "in.settle", "in.contact"):
+        assert (tmp_path / "a" / name).read_text() == (tmp_path / "b" / name).read_text()
+
+
+def test_hooke_history_restitution_is_mass_dependent_and_granular_is_not(tmp_path):
+    gamma = hooke_damping(2e5, 0.88, 0.5)
+    assert restitution_of_pair(2e5, gamma, 0.5) == pytest.approx(0.88)
+    assert restitution_of_pair(2e5, gamma, 4.0) == pytest.approx(0.70, abs=0.01)  # large-large at r = 2
+    assert contact_time(2e5, 0.88, 0.5) == pytest.approx(5e-3, rel=0.01)
+    generate(load_scene(tiny_scene()), tmp_path)
+    assert "damping coeff_restitution" in (tmp_path / "in.contact").read_text()
+
+
+def test_spreading_keeps_each_sphere_volume():
+    assert sphere_fraction_below(np.array([-1.0, 0.0, 1.0]), 2.0) == pytest.approx([0.0, 0.5, 1.0])
+    spread = spreading_matrix(40, 0.25, 2.0)
+    assert spread[:, 10:30].sum(axis=0) == pytest.approx(1.0)
+    assert (spread[:, 20] > 0).sum() >= 8  # a d = 2 sphere reaches over 8 bins of 0.25

@@ -1,0 +1,145 @@
+"""Real LAMMPS on tiny chutes: conservation, frozen base, physics checks, resume, failures, launchers."""
+from __future__ import annotations
+
+import json
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pandas as pd
+import pytest
+import yaml
+
+from lammps_inputs import load_lammps, run_scene
+from lammps_inputs.generate import read_setup
+from lammps_inputs.runner import DemRunError, flow_restarts, restart_step
+
+from .conftest import quiet, tiny_scene
+
+pytestmark = pytest.mark.lammps
+
+
+def data_file_atoms(path) -> np.ndarray:
+    """(id, type, diameter, density, x, y, z) rows of a generated data file."""
+    text = path.read_text().split("Atoms # sphere")[1]
+    return np.array([line.split() for line in text.strip().splitlines()], dtype=float)
+
+
+def final_state(out):
+    """(ids, positions) of every atom in the last restart file, via the LAMMPS Python library."""
+    lmp = load_lammps("-log", "none", "-screen", "none")
+    try:
+        lmp.command(f"read_restart {flow_restarts(out)[-1]}")
+        ids = np.array(lmp.numpy.extract_atom("id"), dtype=int)
+        x = np.array(lmp.numpy.extract_atom("x"))
+        return ids, x, lmp.get_natoms()
+    finally:
+        lmp.close()
+
+
+def test_run_records_composition_and_writes_the_contract(lnb_run):
+    out, record = lnb_run
+    assert record["status"] == "complete"
+    assert record["f_large_achieved"] == pytest.approx(0.5, abs=0.02)
+    types = data_file_atoms(out / "chute.data")[record["n_base"]:, 1]
+    assert (record["n_small"], record["n_large"]) == ((types == 1).sum(), (types == 2).sum())
+    assert record["lammps_version"] and record["atom_steps_per_s"] > 0 and record["layer_height_settled"] > 5
+    profiles = pd.read_csv(out / "profiles.csv")
+    series = pd.read_csv(out / "timeseries.csv")
+    assert sorted(series["t"]) == list(np.arange(2.0, 40.1, 2.0))
+    assert set(profiles["t"]) == set(series["t"]) and (profiles["y"] > 0).all()
+    assert profiles[["f_L", "v_x", "phi", "P", "tau"]].notna().all().all()
+    first = profiles[profiles["t"] == 2.0]
+    assert first["phi"].median() == pytest.approx(0.6, abs=0.08)
+    # the profile's solid content matches the particles placed (each sphere's volume spread over bins)
+    per_area = (first["phi"] * read_setup(out)["bins"]["width"]).sum()
+    assert per_area == pytest.approx(record["solid_volume_per_area"], rel=0.1)
+
+
+def test_particle_count_is_conserved_and_the_base_never_moves(lnb_run):
+    out, record = lnb_run
+    atoms = data_file_atoms(out / "chute.data")
+    ids, x, natoms = final_state(out)
+    assert natoms == len(atoms)
+    base = ids <= record["n_base"]
+    placed = atoms[ids[base] - 1, 4:7]
+    assert np.abs(x[base] - placed).max() < 1e-12
+    moved = np.abs(x[~base] - atoms[ids[~base] - 1, 4:7]).max()
+    assert moved > 1.0  # the flowing spheres did move
+
+
+def test_large_spheres_rise_in_an_lnb_layer(lnb_run):
+    out, _ = lnb_run
+    series = pd.read_csv(out / "timeseries.csv").set_index("t")
+    assert series["ycom_L"].iloc[0] < series["ycom_S"].iloc[0] - 3.0
+    # large minus small centre of mass: dilation, which lifts both, cancels out
+    separation = series["ycom_L"] - series["ycom_S"]
+    early, late = separation.iloc[:3].mean(), separation.iloc[-3:].mean()
+    assert late > early + 0.1
+    assert series["ycom_L"].iloc[-3:].mean() > series["ycom_L"].iloc[:3].mean()
+    assert series["v_avg"].iloc[-1] > series["v_avg"].iloc[0] > 0  # flows downhill, along +x
+
+
+def test_monodisperse_layer_reaches_a_steady_bagnold_like_profile(mono_run):
+    out, record = mono_run
+    series = pd.read_csv(out / "timeseries.csv")
+    # steady: the mean velocity of t in (80, 100] and (100, 120] agree within 10% (windows of a
+    # 6 d box fluctuate by about 7%); it was still accelerating before
+    earlier = series[(series["t"] > 80) & (series["t"] <= 100)]["v_avg"].mean()
+    later = series[series["t"] > 100]["v_avg"].mean()
+    assert abs(later - earlier) < 0.1 * later
+    assert series[series["t"] <= 10]["v_avg"].mean() < 0.5 * later
+    assert series["ycom_L"].isna().all()
+    profiles = pd.read_csv(out / "profiles.csv")
+    last = profiles[profiles["t"] >= 100].groupby("y")["v_x"].mean()
+    thirds = np.array_split(last.values, 3)
+    assert thirds[0].mean() < thirds[1].mean() < thirds[2].mean()
+    assert record["slip_ratio"] < 0.15 and abs(record["slip_ratio_at_y0"]) < 0.05
+    assert profiles["f_L"].isna().all()  # r = 1: no large species, never invented
+
+
+def test_interrupted_run_resumes_to_the_same_binned_files(lnb_run, tmp_path):
+    reference, _ = lnb_run
+    out = tmp_path / "resumed"
+    scene_file = tmp_path / "scene.yaml"
+    scene_file.write_text(yaml.safe_dump(tiny_scene()))
+    proc = subprocess.Popen([sys.executable, "-m", "lammps_inputs", "run", str(scene_file), "--out", str(out)],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    dt = None
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline and proc.poll() is None:
+        if dt is None and (out / "dem_setup.json").is_file():
+            dt = read_setup(out)["schedule"]["dt"]
+        if dt and any(restart_step(p) * dt >= 16 - 1e-9 for p in flow_restarts(out)):
+            break
+        time.sleep(0.2)
+    proc.send_signal(signal.SIGTERM)
+    proc.wait(timeout=30)
+    assert not (out / "profiles.csv").exists()
+    assert json.loads((out / "run.json").read_text())["status"] != "complete"
+
+    record = run_scene(scene_file, out, raw_only=True, progress=quiet)
+    assert record["status"] == "complete" and record["restarts_used"] == 1
+    assert not (out / "profiles.csv").exists()
+    subprocess.run([sys.executable, "-m", "lammps_inputs", "bin", str(out)], check=True)
+    for name in ("profiles.csv", "timeseries.csv"):
+        assert (out / name).read_text() == (reference / name).read_text()
+
+
+def test_a_layer_below_its_yield_angle_fails_saying_it_does_not_flow(tmp_path):
+    scene = tiny_scene(name="tiny-static", angle_deg=12, t_end=6, dem={"flow_check_time": 4})
+    with pytest.raises(DemRunError, match="does not flow.*t = 4"):
+        run_scene(scene, tmp_path, progress=quiet)
+    record = json.loads((tmp_path / "run.json").read_text())
+    assert record["status"] == "failed" and "does not flow" in record["error"]
+    assert not (tmp_path / "profiles.csv").exists()
+
+
+@pytest.mark.parametrize("launch", [{"mpi": 2}, {"threads": 2}])
+def test_mpi_and_openmp_runs_complete(tmp_path, launch):
+    scene = tiny_scene(name="tiny-launch", t_end=2, dem={"t_settle": 5, "restart_every": 2})
+    record = run_scene(scene, tmp_path, progress=quiet, **launch)
+    assert record["status"] == "complete" and record["mpi"] == launch.get("mpi", 1)
+    assert set(pd.read_csv(tmp_path / "timeseries.csv")["t"]) == {2.0}
