@@ -161,7 +161,7 @@ def error_vs_runtime(cells_list, rtols, reference_cells, reference_rtol):
     return table
 
 
-def figure(table, baseline):
+def figure(table):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -173,7 +173,7 @@ def figure(table, baseline):
         ax.set_xlabel("wall time (s)")
         ax.set_ylabel(label)
         ax.grid(True, which="both", alpha=0.3)
-    axes[0].legend(fontsize=8, title="rtol 1e-3 ... 1e-7 (right to left... along each line)")
+    axes[0].legend(fontsize=8, title="points: rtol 1e-3 (left) to 1e-7 (right)", title_fontsize=8)
     fig.suptitle("Continuum solver, reference case (r = 1.5, LNB, 25 deg, 24 d, t = 6000): "
                  "error against a 3200-cell reference")
     fig.savefig(OUT / "continuum_error_vs_runtime.png", dpi=120)
@@ -184,12 +184,12 @@ def main():
     parser.add_argument("--quick", action="store_true", help="cells 25..200 and a 800-cell reference")
     args = parser.parse_args()
     OUT.mkdir(parents=True, exist_ok=True)
-    baseline = baseline_table()
+    baseline_table()
     if args.quick:
         table = error_vs_runtime([25, 50, 100, 200], [1e-3, 1e-5, 1e-7], 800, 1e-9)
     else:
         table = error_vs_runtime([25, 50, 100, 200, 400, 800, 1600], [1e-3, 1e-4, 1e-5, 1e-6, 1e-7], 3200, 1e-9)
-    figure(table, baseline)
+    figure(table)
 
 
 if __name__ == "__main__":

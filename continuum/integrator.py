@@ -12,7 +12,7 @@ rescaling), rewritten for this problem:
     no per-sample Python work beyond a matrix product.
 
 Error control: RMS norm of the local error estimate scaled by atol + rtol |y| (as scipy).
-Newton: simplified (Jacobian frozen until Newton fails to converge), at most 4 iterations.
+Newton: simplified (Jacobian frozen until Newton fails to converge), at most 7 iterations.
 Linear in the state: sums conserved by the right-hand side (the large-species volume)
 are conserved by every step, to round-off, because the Jacobian's columns telescope too.
 """
@@ -27,7 +27,12 @@ import numpy as np
 from scipy.linalg import lapack
 
 MAX_ORDER = 5
-NEWTON_MAXITER = 4
+# scipy uses 4 and a Newton tolerance capped at 0.03. The start from rest, where the
+# regularised stress turns from viscous to plastic cell by cell, needs more iterations on
+# fine grids (1600 cells: 4 iterations cost 1800 failed Newton solves, 7 cost 480), and
+# at loose rtol (1e-3) the 0.03 cap let inexact stages stall the step-size control.
+NEWTON_MAXITER = 7
+NEWTON_TOL_CAP = 0.003
 MIN_FACTOR, MAX_FACTOR = 0.2, 10.0
 KAPPA = np.array([0.0, -0.1850, -1.0 / 9, -0.0823, -0.0415, 0.0])  # NDF coefficients (ode15s)
 GAMMA = np.concatenate([[0.0], np.cumsum(1.0 / np.arange(1, MAX_ORDER + 1))])
@@ -84,7 +89,7 @@ class BandedBDF:
                  first_step: float, max_steps: int = 200_000):
         self.rhs, self.jacobian, self.bw = rhs, jacobian, bandwidth
         self.rtol, self.atol, self.first_step, self.max_steps = rtol, atol, first_step, max_steps
-        self.newton_tol = max(10 * np.finfo(float).eps / rtol, min(0.03, rtol ** 0.5))
+        self.newton_tol = max(10 * np.finfo(float).eps / rtol, min(NEWTON_TOL_CAP, rtol ** 0.5))
         self.stats = Statistics()
 
     def _factor(self, jac, c):

@@ -189,6 +189,10 @@ def solve(scene_or_path: Scene | str | Path | Mapping[str, Any], progress: Calla
     if status == "no_steady_state":
         warn(message)
     model, state0 = build_model(scene, params, numerics, options, warn)
+    f_initial = float(np.mean(model.fields(0.0, state0)[1]))  # equal-mass cells
+    if abs(f_initial - scene.f_large) > 0.01:
+        warn(f"the initial profile holds f_L^T = {f_initial:.4f}, not the scene's f_large = "
+             f"{scene.f_large:g}; the profile is used as given")
     times = output_times(scene)
     samples, owner = _snapshots(times, numerics.average)
     acc = _Accumulator(model, len(times))
