@@ -68,7 +68,7 @@ def test_metrics_and_report(results):
     two_way = compared[compared["model"] == "continuum"]
     assert len(two_way) == 5 * len(two_way["scene"].unique())
     mono = {n for n, s in SCENES.items() if s["size_ratio"] == 1 or s["f_large"] in (0, 1)}
-    absent = two_way["scene"].isin(mono) & (two_way["quantity"] == "ycom_L")  # no large species at all
+    absent = two_way["scene"].isin(mono) & two_way["quantity"].isin(["ycom_L", "f_L_profile"])  # one species
     assert np.isfinite(two_way.loc[~absent, "error"]).all()
     # Loose physical bounds: centre of mass within 25 % of the layer; f_L within 0.3 on average.
     assert (two_way[two_way["quantity"].str.startswith("ycom")]["error"] < 0.25).all()

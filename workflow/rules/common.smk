@@ -133,9 +133,8 @@ def comparison_inputs(wildcards):
     for source in sources_of(wildcards.scene):
         for part in ("profiles.csv", "timeseries.csv", "run.json"):
             files[f"{source}_{part.split('.')[0]}"] = f"{RESULTS}/{wildcards.scene}/{source}/{part}"
-    for rule_name, source in (("dem_run", "dem"), ("continuum_run", "continuum")):
-        if source in sources_of(wildcards.scene):
-            files[f"{source}_benchmark"] = f"{RESULTS}/{wildcards.scene}/benchmarks/{rule_name}.tsv"
+    for source in sources_of(wildcards.scene):
+        files[f"{source}_benchmark"] = f"{RESULTS}/{wildcards.scene}/benchmarks/{source}_run.tsv"
     return files
 
 

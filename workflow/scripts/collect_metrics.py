@@ -20,7 +20,7 @@ def error_vs_runtime(metrics: pd.DataFrame) -> pd.DataFrame:
                                 aggfunc="first", dropna=False)
     wide.columns = [f"{quantity}_{kind}" for kind, quantity in wide.columns]
     costs = metrics.groupby(["scene", "model"])[COST_COLUMNS].first()
-    return wide.join(costs).reset_index()
+    return costs.join(wide).reset_index()  # only the (scene, model) pairs that ran
 
 
 def plot(table: pd.DataFrame, path: str):

@@ -54,7 +54,9 @@ def model_on_dem_grid(model: pd.DataFrame, dem: pd.DataFrame, column: str):
 
 
 def series_on_dem_times(model: pd.DataFrame, dem: pd.DataFrame, column: str):
-    merged = pd.merge_asof(dem.sort_values("t")[["t", column]], model.sort_values("t")[["t", column]],
+    dem = dem.astype({"t": float}).sort_values("t")
+    model = model.astype({"t": float}).sort_values("t")
+    merged = pd.merge_asof(dem[["t", column]], model[["t", column]],
                            on="t", suffixes=("_dem", "_model"), tolerance=1e-6, direction="nearest")
     merged = merged.dropna()
     return merged[f"{column}_model"].to_numpy(), merged[f"{column}_dem"].to_numpy()
@@ -86,12 +88,13 @@ def benchmark_cost(path):
     return float(table["s"].iloc[-1]), float(table["cpu_time"].iloc[-1])
 
 
-def cost_columns(files):
+def cost_columns(files, model):
+    """What the DEM and this model's run cost (model: continuum or continuum_oneway)."""
     record = {}
     dem_wall, dem_cpu = benchmark_cost(files.get("dem_benchmark"))
-    model_wall, model_cpu = benchmark_cost(files.get("continuum_benchmark"))
+    model_wall, model_cpu = benchmark_cost(files.get(f"{model}_benchmark"))
     dem_run = json.loads(Path(files["dem_run"]).read_text()) if "dem_run" in files else {}
-    model_run = json.loads(Path(files["continuum_run"]).read_text()) if "continuum_run" in files else {}
+    model_run = json.loads(Path(files[f"{model}_run"]).read_text()) if f"{model}_run" in files else {}
     record.update(
         dem_wall_s=dem_wall, dem_cpu_s=dem_cpu,
         dem_atoms=dem_run.get("n_small", 0) + dem_run.get("n_large", 0) if dem_run else np.nan,
@@ -103,7 +106,6 @@ def cost_columns(files):
 
 
 def compare(scene: str, files: dict) -> pd.DataFrame:
-    costs = cost_columns(files)
     rows = []
     have_dem = "dem_profiles" in files
     for model in MODELS:
@@ -117,13 +119,15 @@ def compare(scene: str, files: dict) -> pd.DataFrame:
                            dem_profiles, dem_series, height)
         else:
             height, found = np.nan, {q: (np.nan, np.nan, 0) for q in QUANTITIES}
+        costs = cost_columns(files, model)
         for quantity in QUANTITIES:
             error, noise, points = found[quantity]
             rows.append(dict(scene=scene, model=model, quantity=quantity, norm=NORMS[quantity], error=error,
                              dem_noise=noise, points=points, layer_height=height, **costs))
     if not rows:  # DEM-only scene: costs, no error
         rows.append(dict(scene=scene, model="", quantity="", norm="", error=np.nan, dem_noise=np.nan,
-                         points=0, layer_height=layer_height(pd.read_csv(files["dem_profiles"])), **costs))
+                         points=0, layer_height=layer_height(pd.read_csv(files["dem_profiles"])),
+                         **cost_columns(files, "continuum")))
     return pd.DataFrame(rows)
 
 

@@ -64,11 +64,12 @@ def prepare(scene_path, initial_csv, dem_profiles=None, dem_run=None, calibrated
         return raw
     record = json.loads(Path(dem_run).read_text())
     raw["continuum"]["solid_volume_per_area"] = float(record["solid_volume_per_area"])
+    if scene.monodisperse:  # nothing to fit: one species
+        pd.DataFrame({"y": [], "f_L_dem": [], "f_L": []}).to_csv(initial_csv, index=False)
+        return raw
     window = first_window(pd.read_csv(dem_profiles))
     y, f_dem = window["y"].to_numpy(), window["f_L"].to_numpy()
-    if scene.monodisperse:
-        f_initial = np.full_like(y, scene.f_large)
-    elif scene.initial.kind in ("lnb", "snb", "mixed"):
+    if scene.initial.kind in ("lnb", "snb", "mixed"):
         params = fit_sigmoid(y, f_dem, float(y.max()))
         raw["initial"] = {"sigmoid": params}
         f_initial = sigmoid(y, **params)
