@@ -131,7 +131,8 @@ def comparison_inputs(wildcards):
     """Contract files and run records of every source of a scene, by name."""
     files = {}
     for source in sources_of(wildcards.scene):
-        for part in ("profiles.csv", "timeseries.csv", "run.json"):
+        parts = ("profiles.csv", "timeseries.csv", "run.json") + (("scene.yaml",) if source != "dem" else ())
+        for part in parts:
             files[f"{source}_{part.split('.')[0]}"] = f"{RESULTS}/{wildcards.scene}/{source}/{part}"
     for source in sources_of(wildcards.scene):
         files[f"{source}_benchmark"] = f"{RESULTS}/{wildcards.scene}/benchmarks/{source}_run.tsv"

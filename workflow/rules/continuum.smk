@@ -23,6 +23,7 @@ rule continuum_oneway_scene:
         dem_profiles=rules.dem_bin.output.profiles,
     output:
         scene=f"{RESULTS}/{{scene}}/continuum_oneway/scene.yaml",
+        velocity=f"{RESULTS}/{{scene}}/continuum_oneway/prescribed_velocity.csv",
     log:
         f"{RESULTS}/{{scene}}/logs/continuum_oneway_scene.log",
     conda:

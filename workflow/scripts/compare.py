@@ -11,13 +11,16 @@ dem_noise is the DEM's own scatter in the same units: for each DEM series, the s
 deviation of differences between successive windows divided by sqrt(2) (this is the noise
 of one window where the signal changes little from one window to the next), RMS-combined
 over bins for profiles. An error not well above dem_noise is not a real difference.
-Costs come from Snakemake's benchmark files (wall s and CPU s of the run rules).
+Model heights are moved into DEM coordinates by the base offset the model scene was prepared
+with (`base_alignment`; recorded as base_offset). Costs come from Snakemake's benchmark files
+(wall s and CPU s of the run rules).
 """
 import json
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
+import yaml
 
 MODELS = ("continuum", "continuum_oneway")
 QUANTITIES = ("f_L_profile", "v_x_profile", "ycom_L", "ycom_S", "v_avg")
@@ -30,6 +33,31 @@ def successive_noise(values: np.ndarray) -> float:
         return float("nan")
     diffs = np.diff(values, axis=0) / np.sqrt(2.0)
     return float(np.sqrt(np.nanmean(diffs**2)))
+
+
+def base_alignment(dem_profiles: pd.DataFrame) -> dict:
+    """Where the model's no-slip base sits in DEM coordinates, and how much material it holds.
+
+    DEM's y = 0 is the mean top of the bumpy base; flowing spheres nest between the bumps, so
+    the DEM solids fraction ramps up over the first diameter or two while the model's is full
+    from its base. The model's base is put at the displacement height of that ramp,
+    y_b = integral over the lower third of the layer of max(0, 1 - phi / phi_bulk) dy
+    (phi_bulk: median phi of the middle third; phi time-averaged over all windows), and it
+    holds the DEM solid volume above y = 0, integral phi dy. Model heights are y_DEM - y_b.
+    """
+    mean_phi = dem_profiles.dropna(subset=["phi"]).groupby("y")["phi"].mean().sort_index()
+    y, phi = mean_phi.index.to_numpy(), mean_phi.to_numpy()
+    bin_width = float(np.median(np.diff(y)))
+    height = y.max() + 0.5 * bin_width
+    phi_bulk = float(np.median(phi[(y > height / 3) & (y < 2 * height / 3)]))
+    lower = y < height / 3
+    offset = float(np.sum(np.clip(1.0 - phi[lower] / phi_bulk, 0.0, 1.0)) * bin_width)
+    return {"base_offset": offset, "phi_bulk": phi_bulk, "solid_volume_above_base": float(phi.sum() * bin_width)}
+
+
+def model_in_dem_coordinates(frame: pd.DataFrame, offset: float, columns) -> pd.DataFrame:
+    """Model heights moved into DEM coordinates (y_DEM = y_model + base offset)."""
+    return frame.assign(**{c: frame[c] + offset for c in columns if c in frame})
 
 
 def layer_height(dem_profiles: pd.DataFrame) -> float:
@@ -105,6 +133,12 @@ def cost_columns(files, model):
     return record
 
 
+def scene_offset(scene_yaml) -> float:
+    """The base offset the model scene was prepared with (0 for a continuum-only scene)."""
+    raw = yaml.safe_load(Path(scene_yaml).read_text())
+    return float((raw.get("dem_alignment") or {}).get("base_offset", 0.0))
+
+
 def compare(scene: str, files: dict) -> pd.DataFrame:
     rows = []
     have_dem = "dem_profiles" in files
@@ -115,15 +149,19 @@ def compare(scene: str, files: dict) -> pd.DataFrame:
             dem_profiles = pd.read_csv(files["dem_profiles"])
             dem_series = pd.read_csv(files["dem_timeseries"])
             height = layer_height(dem_profiles)
-            found = errors(pd.read_csv(files[f"{model}_profiles"]), pd.read_csv(files[f"{model}_timeseries"]),
+            offset = scene_offset(files[f"{model}_scene"])
+            found = errors(model_in_dem_coordinates(pd.read_csv(files[f"{model}_profiles"]), offset, ["y"]),
+                           model_in_dem_coordinates(pd.read_csv(files[f"{model}_timeseries"]), offset,
+                                                    ["ycom_L", "ycom_S"]),
                            dem_profiles, dem_series, height)
         else:
-            height, found = np.nan, {q: (np.nan, np.nan, 0) for q in QUANTITIES}
+            height, offset, found = np.nan, 0.0, {q: (np.nan, np.nan, 0) for q in QUANTITIES}
         costs = cost_columns(files, model)
         for quantity in QUANTITIES:
             error, noise, points = found[quantity]
             rows.append(dict(scene=scene, model=model, quantity=quantity, norm=NORMS[quantity], error=error,
-                             dem_noise=noise, points=points, layer_height=height, **costs))
+                             dem_noise=noise, points=points, layer_height=height,
+                             base_offset=offset if have_dem else np.nan, **costs))
     if not rows:  # DEM-only scene: costs, no error
         rows.append(dict(scene=scene, model="", quantity="", norm="", error=np.nan, dem_noise=np.nan,
                          points=0, layer_height=layer_height(pd.read_csv(files["dem_profiles"])),

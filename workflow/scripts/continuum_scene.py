@@ -7,7 +7,9 @@ amount of material as the DEM layer:
   by least squares to the DEM f_L(y) at t = 2 (the paper's choice);
 - layered arrangements (LSLS, LSL, ...): one sigmoid cannot hold several interfaces, so the
   DEM profile at t = 2 itself is used (already averaged over the bin width);
-- solid_volume_per_area (integral of phi dy) is taken from the DEM run record.
+- the model's base sits at the DEM's displacement height y_b and holds the DEM solid volume
+  above y = 0 (compare.base_alignment; recorded under `dem_alignment` in the scene), so its
+  heights are y_DEM - y_b.
 Calibrated closure parameters (results/validation/calibration.yaml), where configured, are
 added under `params` unless the scene sets them itself. The profile used is written to
 initial_fit.csv beside the scene, with the DEM data.
@@ -24,6 +26,9 @@ from scipy.optimize import curve_fit
 
 if "snakemake" in globals():  # a Snakemake job, maybe in a conda env without this project installed
     sys.path.insert(0, str(Path(snakemake.scriptdir).resolve().parents[1]))
+    sys.path.insert(0, str(Path(snakemake.scriptdir).resolve()))
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import compare  # noqa: E402
 from continuum.scene import load_scene  # noqa: E402
 
 FIT_TIME = 2.0
@@ -62,13 +67,18 @@ def prepare(scene_path, initial_csv, dem_profiles=None, dem_run=None, calibrated
         pd.DataFrame({"y": [], "f_L_dem": [], "f_L": []}).to_csv(initial_csv, index=False)
         logging.info("continuum-only scene: run as given")
         return raw
-    record = json.loads(Path(dem_run).read_text())
-    raw["continuum"]["solid_volume_per_area"] = float(record["solid_volume_per_area"])
+    profiles = pd.read_csv(dem_profiles)
+    alignment = compare.base_alignment(profiles)
+    alignment["solid_volume_total"] = float(json.loads(Path(dem_run).read_text())["solid_volume_per_area"])
+    raw["dem_alignment"] = alignment
+    raw["continuum"]["solid_volume_per_area"] = alignment["solid_volume_above_base"]
+    logging.info("alignment with DEM: %s", alignment)
     if scene.monodisperse:  # nothing to fit: one species
         pd.DataFrame({"y": [], "f_L_dem": [], "f_L": []}).to_csv(initial_csv, index=False)
         return raw
-    window = first_window(pd.read_csv(dem_profiles))
-    y, f_dem = window["y"].to_numpy(), window["f_L"].to_numpy()
+    window = first_window(profiles)
+    y_dem, f_dem = window["y"].to_numpy(), window["f_L"].to_numpy()
+    y = y_dem - alignment["base_offset"]  # model heights
     if scene.initial.kind in ("lnb", "snb", "mixed"):
         params = fit_sigmoid(y, f_dem, float(y.max()))
         raw["initial"] = {"sigmoid": params}
@@ -78,8 +88,8 @@ def prepare(scene_path, initial_csv, dem_profiles=None, dem_run=None, calibrated
         raw["initial"] = {"profile_csv": Path(initial_csv).name}  # beside the scene file
         f_initial = f_dem
         logging.info("layered arrangement: DEM profile at t = %g is the initial state", window["t"].iloc[0])
-    pd.DataFrame({"y": y, "f_L_dem": f_dem, "f_L": f_initial}).to_csv(initial_csv, index=False,
-                                                                       float_format="%.8g")
+    pd.DataFrame({"y": y, "y_dem": y_dem, "f_L_dem": f_dem, "f_L": f_initial}).to_csv(
+        initial_csv, index=False, float_format="%.8g")
     return raw
 
 

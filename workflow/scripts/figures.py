@@ -1,5 +1,7 @@
 """Per-scene figures in the style of the paper: DEM as symbols, the continuum model as lines
-(two-way solid, one-way dashed); the same colour for the same species or time everywhere."""
+(two-way solid, one-way dashed); the same colour for the same species or time everywhere.
+Heights are DEM heights (y = 0 at the mean top of the bumpy base)."""
+import sys
 from pathlib import Path
 
 import matplotlib
@@ -9,6 +11,11 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+if "snakemake" in globals():
+    sys.path.insert(0, str(Path(snakemake.scriptdir).resolve()))
+import compare  # noqa: E402
+
 SPECIES_COLOURS = {"L": "tab:blue", "S": "tab:olive"}  # paper: large blue, small green
 MODEL_STYLES = {"continuum": ("-", "model (two-way)"), "continuum_oneway": ("--", "model (one-way, DEM v_x)")}
 LABELS = {"f_L": r"$f_L$", "v_x": r"$v_x$ / $(gd)^{1/2}$", "I": r"$I$",
@@ -16,8 +23,17 @@ LABELS = {"f_L": r"$f_L$", "v_x": r"$v_x$ / $(gd)^{1/2}$", "I": r"$I$",
 
 
 def load(files: dict, part: str) -> dict:
-    return {source: pd.read_csv(files[f"{source}_{part}"])
-            for source in ("dem", *MODEL_STYLES) if f"{source}_{part}" in files}
+    """Each source's table, model heights moved into DEM coordinates (compare.base_alignment)."""
+    tables = {}
+    for source in ("dem", *MODEL_STYLES):
+        if f"{source}_{part}" not in files:
+            continue
+        table = pd.read_csv(files[f"{source}_{part}"])
+        if source != "dem":
+            offset = compare.scene_offset(files[f"{source}_scene"])
+            table = compare.model_in_dem_coordinates(table, offset, ["y", "ycom_L", "ycom_S"])
+        tables[source] = table
+    return tables
 
 
 def pick_times(profiles: dict, count: int) -> np.ndarray:

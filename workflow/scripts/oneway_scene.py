@@ -1,21 +1,28 @@
 """Write the one-way coupled scene: the two-way scene with the velocity field prescribed
-from DEM (no momentum equation is solved; the segregation equation uses DEM's v_x(y, t))."""
+from DEM (no momentum equation is solved; the segregation equation uses DEM's v_x(y, t),
+moved to model heights by the base offset of the two-way scene)."""
 import logging
 import os
 from pathlib import Path
 
+import pandas as pd
 import yaml
+
+VELOCITY_FILE = "prescribed_velocity.csv"
 
 
 def main(scene_path, dem_profiles, out_scene):
     raw = yaml.safe_load(Path(scene_path).read_text())
     raw["continuum"] = dict(raw.get("continuum") or {})
     new_dir = Path(out_scene).parent
-    raw["continuum"]["prescribed_velocity"] = os.path.relpath(dem_profiles, new_dir)
+    new_dir.mkdir(parents=True, exist_ok=True)
+    offset = float((raw.get("dem_alignment") or {}).get("base_offset", 0.0))
+    velocity = pd.read_csv(dem_profiles, usecols=["t", "y", "v_x"])
+    velocity.assign(y=velocity["y"] - offset).to_csv(new_dir / VELOCITY_FILE, index=False, float_format="%.8g")
+    raw["continuum"]["prescribed_velocity"] = VELOCITY_FILE  # in model heights, beside the scene
     initial = raw.get("initial")
     if isinstance(initial, dict) and "profile_csv" in initial:  # paths stay relative to the scene file
         raw["initial"] = {"profile_csv": os.path.relpath(Path(scene_path).parent / initial["profile_csv"], new_dir)}
-    new_dir.mkdir(parents=True, exist_ok=True)
     Path(out_scene).write_text(yaml.safe_dump(raw, sort_keys=False))
     logging.info("one-way scene: velocity from %s", dem_profiles)
 
