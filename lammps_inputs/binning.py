@@ -170,7 +170,9 @@ def bin_outputs(out_dir: str | Path) -> tuple[pd.DataFrame, pd.DataFrame]:
     series = read_time_file(raw_series, len(kinds) + 1)
     if not chunks or not series:
         raise BinningError(f"{out}: the raw LAMMPS outputs hold no complete window yet (first at t = 2)")
-    width, n_bins = setup["bins"]["width"], setup["bins"]["count"]
+    width = setup["bins"]["width"]
+    # bin count as LAMMPS made it (its rounding of the bound may add one)
+    n_bins = len(next(iter(chunks.values())))
     spread = {k: spreading_matrix(n_bins, width, spec["diameter"]) for k, spec in setup["species"].items()}
     profiles = []
     for step in sorted(chunks):

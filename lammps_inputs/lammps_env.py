@@ -62,6 +62,9 @@ def subprocess_env(threads: int) -> dict[str, str]:
     if lib is not None:
         env["LD_LIBRARY_PATH"] = os.pathsep.join(p for p in (str(lib), env.get("LD_LIBRARY_PATH")) if p)
     env["OMP_NUM_THREADS"] = str(threads)
+    # threads sleep at barriers instead of spinning: on shared cores spinning made a 2-thread
+    # run 10x slower than serial (measured here: 32 s against 2.8 s passive)
+    env.setdefault("OMP_WAIT_POLICY", "PASSIVE")
     return env
 
 

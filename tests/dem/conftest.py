@@ -33,6 +33,6 @@ def mono_run(tmp_path_factory):
     """A monodisperse 8 d layer at 25 deg run long enough to reach its steady velocity profile."""
     out = tmp_path_factory.mktemp("mono")
     scene = tiny_scene(name="tiny-mono", size_ratio=1.0, f_large=0.0, layer_height=8, initial="mixed",
-                       t_end=120, dem={"restart_every": 40})
+                       t_end=200, dem={"restart_every": 50})
     record = run_scene(scene, out, progress=quiet)
     return out, record

@@ -85,15 +85,16 @@ def test_large_spheres_rise_in_an_lnb_layer(lnb_run):
 def test_monodisperse_layer_reaches_a_steady_bagnold_like_profile(mono_run):
     out, record = mono_run
     series = pd.read_csv(out / "timeseries.csv")
-    # steady: the mean velocity of t in (80, 100] and (100, 120] agree within 10% (windows of a
-    # 6 d box fluctuate by about 7%); it was still accelerating before
-    earlier = series[(series["t"] > 80) & (series["t"] <= 100)]["v_avg"].mean()
-    later = series[series["t"] > 100]["v_avg"].mean()
-    assert abs(later - earlier) < 0.1 * later
-    assert series[series["t"] <= 10]["v_avg"].mean() < 0.5 * later
+    # steady: base friction balances gravity. Over t in (100, 200] the fitted dv_avg/dt is below
+    # 1% of g sin(theta), the free-fall value (a 6 d box fluctuates by ~7% per window, so a fit,
+    # not two windows). Measured: 0.003, i.e. 0.7%; a crystallised, sliding layer gained 0.03.
+    late = series[series["t"] > 100]
+    acceleration = np.polyfit(late["t"], late["v_avg"], 1)[0]
+    assert abs(acceleration) < 0.01 * np.sin(np.radians(25))
+    assert late["v_avg"].mean() > 0.3 and series["v_avg"].iloc[0] < 0.7 * late["v_avg"].mean()
     assert series["ycom_L"].isna().all()
     profiles = pd.read_csv(out / "profiles.csv")
-    last = profiles[profiles["t"] >= 100].groupby("y")["v_x"].mean()
+    last = profiles[profiles["t"] > 100].groupby("y")["v_x"].mean()
     thirds = np.array_split(last.values, 3)
     assert thirds[0].mean() < thirds[1].mean() < thirds[2].mean()
     assert record["slip_ratio"] < 0.15 and abs(record["slip_ratio_at_y0"]) < 0.05
