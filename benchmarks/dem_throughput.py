@@ -10,13 +10,16 @@ and with --parallel, the generated chute on 2 MPI ranks and on 2 OpenMP threads.
 
 The cost of diagnostics plus Python orchestration is the generated variant's wall time
 (LAMMPS startups, restarts, live parsing, binning included) over the bare variant's
-LAMMPS loop time, minus one. Writes results/benchmarks/dem_throughput.csv.
+LAMMPS loop time, minus one. The cores here are shared, so the variants run interleaved
+--repeats times and the fastest run of each counts (rows marked `fastest`); the 1-minute
+load average before each run is recorded. Writes results/benchmarks/dem_throughput.csv.
 
-    python benchmarks/dem_throughput.py [--time 20] [--parallel]
+    python -m benchmarks.dem_throughput [--time 20] [--parallel]
 """
 from __future__ import annotations
 
 import argparse
+import os
 import shutil
 import tempfile
 import time
@@ -34,46 +37,50 @@ RESULTS = Path(__file__).resolve().parents[1] / "results" / "benchmarks" / "dem_
 def bench_scene(flow_time: float, **dem) -> dict:
     return {"name": "bench-r2-10x10", "size_ratio": 2.0, "f_large": 0.5, "angle_deg": 25,
             "layer_height": 22, "initial": "lnb", "t_end": flow_time, "output_every": 2,
-            "dem": {"box": [10, 10], "seed": 1, "restart_every": flow_time / 2, **dem}}
+            "dem": {"box": [10, 10], "seed": 1, "t_settle": 30, "restart_every": flow_time / 2, **dem}}
 
 
-def measure(name: str, scene: dict, work: Path, settled: Path, cores: int, **launch) -> dict:
-    out = work / name
+def measure(name: str, scene: dict, work: Path, settled: Path, cores: int, repeat: int, **launch) -> dict:
+    out = work / f"{name}-{repeat}"
     setup = generate(load_scene(scene), out)
     for artefact in ("settled.restart", "log.settle.lammps"):
         shutil.copy(settled / artefact, out / artefact)
-    settle_loop_s, settle_atom_steps = loop_totals([out / "log.settle.lammps"])
+    load_before = os.getloadavg()[0]  # the cores are shared: say how busy they were
     started = time.perf_counter()
     record = run_scene(scene, out, progress=lambda _text: None, **launch)
     wall = time.perf_counter() - started
     loop_s, atom_steps = loop_totals([out / LOGS[1]])
-    return {"variant": name, "contact": scene["dem"].get("contact", "granular"),
+    return {"variant": name, "repeat": repeat, "contact": scene["dem"].get("contact", "granular"),
             "diagnostics": scene["dem"].get("diagnostics", True), "mpi": launch.get("mpi", 1),
             "threads": launch.get("threads", 1), "cores": cores, "atoms": setup["n_atoms"],
             "dt": setup["schedule"]["dt"], "steps": setup["schedule"]["end_steps"],
             "lammps_loop_s": round(loop_s, 3), "wall_s": round(wall, 3),
             "atom_steps_per_s_per_core": round(atom_steps / loop_s / cores),
-            "atom_steps_per_s_wall": round(atom_steps / wall), "status": record["status"]}
+            "atom_steps_per_s_wall": round(atom_steps / wall), "load_avg_1min": round(load_before, 2),
+            "status": record["status"]}
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--time", type=float, default=20.0, help="flow time per variant (time units)")
     parser.add_argument("--parallel", action="store_true", help="also 2 MPI ranks and 2 OpenMP threads")
+    parser.add_argument("--repeats", type=int, default=3, help="interleaved repeats; the fastest counts")
     args = parser.parse_args()
     with tempfile.TemporaryDirectory(prefix="dem_bench_") as tmp:
         work = Path(tmp)
         settled = work / "settle"
         run_scene(bench_scene(args.time), settled, raw_only=True, progress=lambda _text: None)
-        rows = [measure("generated", bench_scene(args.time), work, settled, 1),
-                measure("bare", bench_scene(args.time, diagnostics=False), work, settled, 1),
-                measure("hooke", bench_scene(args.time, contact="hooke_history"), work, settled, 1)]
+        variants = [("generated", {}, 1, {}), ("bare", {"diagnostics": False}, 1, {}),
+                    ("hooke", {"contact": "hooke_history"}, 1, {})]
         if args.parallel:
-            rows.append(measure("generated-mpi2", bench_scene(args.time), work, settled, 2, mpi=2))
-            rows.append(measure("generated-omp2", bench_scene(args.time), work, settled, 2, threads=2))
+            variants += [("generated-mpi2", {}, 2, {"mpi": 2}), ("generated-omp2", {}, 2, {"threads": 2})]
+        # interleaved, so a burst of load from other users hits every variant alike
+        rows = [measure(name, bench_scene(args.time, **dem), work, settled, cores, k, **launch)
+                for k in range(args.repeats) for name, dem, cores, launch in variants]
     table = pd.DataFrame(rows)
-    bare_loop = table.set_index("variant").loc["bare", "lammps_loop_s"]
-    table["cost_vs_bare"] = (table["wall_s"] / bare_loop - 1.0).round(3)
+    fastest = table.loc[table.groupby("variant")["lammps_loop_s"].idxmin()].set_index("variant")
+    table["cost_vs_bare"] = (table["wall_s"] / fastest.loc["bare", "lammps_loop_s"] - 1.0).round(3)
+    table["fastest"] = table.index.isin(table.groupby("variant")["lammps_loop_s"].idxmin())
     RESULTS.parent.mkdir(parents=True, exist_ok=True)
     table.to_csv(RESULTS, index=False)
     print(table.to_string(index=False))

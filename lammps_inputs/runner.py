@@ -27,7 +27,7 @@ from continuum.scene import Scene, load_scene
 from .binning import slip, write_contract
 from .generate import INPUT_FILES, SETUP_FILE, generate, read_setup, scene_fingerprint
 from .lammps_env import lmp_binary, mpiexec, subprocess_env
-from .settings import load_dem_settings
+from .settings import DemSettings, load_dem_settings
 
 RESTARTS_KEPT = 2
 PROGRESS_EVERY_S = 10.0
@@ -209,10 +209,12 @@ def settle(out: Path, setup: dict, launch: Launch, progress: Callable[[str], Non
     (out / "settled.partial.restart").replace(out / "settled.restart")
 
 
-def flow(out: Path, setup: dict, settings, launch: Launch, progress: Callable[[str], None]) -> bool:
+def flow(out: Path, setup: dict, settings: DemSettings, launch: Launch, progress: Callable[[str], None],
+         checkpoint: Callable[[], None]) -> bool:
     """Run the flow stage to t_end, one LAMMPS invocation per restart interval, each starting
-    from the latest restart file. Returns whether it resumed an earlier, interrupted run.
-    A restart file LAMMPS cannot read (cut short by a kill) is removed and the one before used."""
+    from the latest restart file; `checkpoint` is called after each. Returns whether it resumed
+    an earlier, interrupted run. A restart file LAMMPS cannot read (cut short by a kill) is
+    removed and the one before it used."""
     schedule = setup["schedule"]
     end, every, dt = schedule["end_steps"], schedule["restart_steps"], schedule["dt"]
     watch = StageWatch("flow", end * dt, setup["n_atoms"], progress,
@@ -242,6 +244,7 @@ def flow(out: Path, setup: dict, settings, launch: Launch, progress: Callable[[s
             raise
         finally:
             prune_restarts(out)
+        checkpoint()
 
 
 def read_record(out: Path) -> dict:
@@ -249,7 +252,7 @@ def read_record(out: Path) -> dict:
     return json.loads(path.read_text()) if path.is_file() else {}
 
 
-def provenance(scene: Scene, setup: dict, settings, out: Path, launch: Launch) -> dict:
+def provenance(scene: Scene, setup: dict, settings: DemSettings, out: Path, launch: Launch) -> dict:
     species = setup["species"]
     return {
         "scene": scene.name, "source": "dem", "input_files": setup["input_files"] + [SETUP_FILE],
@@ -308,18 +311,22 @@ def run_scene(scene_source, out_dir: str | Path, threads: int = 1, mpi: int = 1,
                 "lammps_loop_s": loop_s, "atom_steps": atom_steps,
                 "atom_steps_per_s": atom_steps / loop_s if loop_s > 0 else None}
 
-    write_run_json({**record, "status": "running", **costs()}, out / "run.json")
+    def checkpoint() -> None:  # costs so far, in case the run is killed outright
+        write_run_json({**record, "status": "running", **costs()}, out / "run.json")
+
+    checkpoint()
     try:
         settle(out, setup, launch, progress)
         record["layer_height_settled"] = settled_layer_height(out)
         record["lammps_version"] = lammps_version(out)
-        if flow(out, setup, settings, launch, progress):
+        if flow(out, setup, settings, launch, progress, checkpoint):
             record["restarts_used"] += 1
         if settings.diagnostics and not raw_only:
             profiles, _ = write_contract(out)
             record.update(slip(profiles))
-    except Exception as err:
-        write_run_json({**record, "status": "failed", "error": str(err), **costs()}, out / "run.json")
+    except BaseException as err:  # SIGTERM and Ctrl-C too: never left looking complete
+        write_run_json({**record, "status": "failed", "error": str(err) or type(err).__name__, **costs()},
+                       out / "run.json")
         raise
     record.update(status="complete", outputs="raw" if raw_only or not settings.diagnostics else "contract",
                   **costs())

@@ -1,8 +1,12 @@
 """No LAMMPS: dem: validation, packing (counts, overlaps, periodic fit), generated inputs, kernels."""
 from __future__ import annotations
 
+import subprocess
+import sys
+
 import numpy as np
 import pytest
+import yaml
 
 from continuum.scene import SceneError, load_scene
 from lammps_inputs import generate, load_dem_settings, run_scene
@@ -94,3 +98,27 @@ def test_spreading_keeps_each_sphere_volume():
     spread = spreading_matrix(40, 0.25, 2.0)
     assert spread[:, 10:30].sum(axis=0) == pytest.approx(1.0)
     assert (spread[:, 20] > 0).sum() >= 8  # a d = 2 sphere reaches over 8 bins of 0.25
+
+
+def test_mixed_arrangement_holds_both_species_at_every_height():
+    scene = load_scene(tiny_scene(initial="mixed", dem={"box": [8, 8]}))
+    packing = build_packing(scene, load_dem_settings(scene))
+    flowing = packing.species != "B"
+    z, kind, volume = packing.position[flowing, 2], packing.species[flowing], packing.diameter[flowing] ** 3
+    middle = np.median(z)
+    for half in (z < middle, z >= middle):
+        assert volume[half & (kind == "L")].sum() / volume[half].sum() == pytest.approx(0.5, abs=0.15)
+
+
+def test_generate_cli_writes_the_inputs_and_nothing_else(tmp_path):
+    scene_file = tmp_path / "scene.yaml"
+    scene_file.write_text(yaml.safe_dump(tiny_scene()))
+    subprocess.run([sys.executable, "-m", "lammps_inputs", "generate", str(scene_file), "--out",
+                    str(tmp_path / "dem")], check=True)
+    assert sorted(p.name for p in (tmp_path / "dem").iterdir()) == sorted(
+        ["chute.data", "in.contact", "in.settle", "in.chute", "dem_setup.json"])
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(yaml.safe_dump(tiny_scene(dem={"bin_width": -1})))
+    done = subprocess.run([sys.executable, "-m", "lammps_inputs", "run", str(bad), "--out", str(tmp_path / "x")],
+                          capture_output=True, text=True)
+    assert done.returncode == 1 and "dem.bin_width" in done.stderr and not (tmp_path / "x").exists()
