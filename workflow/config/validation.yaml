@@ -11,5 +11,6 @@ figure_times: 5
 dem: {threads: 1, mpi: 1, mem_mb: 2000, runtime_min: 120}
 calibration:
   training: [r1.5-lnb-f0.50-reduced, r2-lnb-f0.50-reduced]
+  fit: [c]
   measured_a: true
   max_evaluations: 60

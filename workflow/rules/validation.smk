@@ -31,6 +31,7 @@ rule calibrate:
         trace=f"{RESULTS}/validation/calibration_trace.csv",
     params:
         training=TRAINING_SCENES,
+        fit=lambda wildcards: CALIBRATION.get("fit", ["c"]),
         max_evaluations=lambda wildcards: CALIBRATION.get("max_evaluations", 60),
     log:
         f"{RESULTS}/validation/logs/calibrate.log",

@@ -23,6 +23,13 @@ properties:
         type: array
         items: {type: string}
         minItems: 1
+      fit:
+        description: closure constants to fit (c alone by default; c and k are nearly degenerate on LNB scenes)
+        type: array
+        items: {type: string, enum: [c, k]}
+        minItems: 1
+        uniqueItems: true
+        default: [c]
       measured_a: {type: boolean, default: true, description: "freeze a at its DEM-measured value (needs rheology)"}
       max_evaluations: {type: integer, minimum: 4, default: 60}
     required: [training]

@@ -1,11 +1,13 @@
 """Calibrate the closure constants the paper does not state, on training scenes only.
 
-The drag coefficient c and the constant k of v_seg ~ (1 - f_L)(1 + k f_L) / c are fitted by
-minimising, over the training scenes, the squared ycom error of both species (RMS over the DEM
+The drag coefficient c (and, where asked, the constant k of v_seg ~ (1 - f_L)(1 + k f_L) / c)
+is fitted by minimising, over the training scenes, the squared ycom error of both species (RMS over the DEM
 output times, as a fraction of the DEM layer height: the headline metric of the report), with
 the model run exactly as in the pipeline (DEM initial profile and amount of material). The
 stress anisotropy a, where the rheology fit exists, is frozen at its DEM-measured value
-first. Search: Nelder-Mead in (ln c, k) from the defaults. The frozen values go to
+first. Search: Nelder-Mead in (ln c[, k]) from the defaults. c and k are nearly degenerate
+on LNB training scenes (both scale the segregation speed: a fit of both to data made with
+c = 5, k = 0.5 lands near c = 4.1, k = 0 with the same ycom), so the default fits c alone. The frozen values go to
 calibration.yaml, which every scene's continuum run then uses (unless the scene sets them);
 held-back scenes never enter the fit.
 """
@@ -52,7 +54,15 @@ def ycom_objective(params, cases, workdir):
     return total
 
 
-def main(training, fixed, out_yaml, out_trace, max_evaluations=60):
+def to_params(x, names):
+    """Search vector -> parameters: c is searched in ln c (positive, scale-free), k as is."""
+    return {name: float(math.exp(v)) if name == "c" else float(v) for name, v in zip(names, x)}
+
+
+START = {"c": math.log(3.0), "k": 0.0}
+
+
+def main(training, fixed, out_yaml, out_trace, names=("c",), max_evaluations=60):
     trace = []
     with tempfile.TemporaryDirectory() as workdir:
         cases = []
@@ -67,23 +77,22 @@ def main(training, fixed, out_yaml, out_trace, max_evaluations=60):
                               height=compare.layer_height(dem_profiles)))
 
         def objective(x):
-            params = {"c": float(math.exp(x[0])), "k": float(x[1])}
-            if params["k"] <= -0.95:
+            params = to_params(x, names)
+            if params.get("k", 0.0) <= -0.95:
                 return math.inf
             value = ycom_objective(params, cases, workdir)
             trace.append(dict(params, objective=value))
-            logging.info("c = %.4g, k = %.4g: objective %.4g", params["c"], params["k"], value)
+            logging.info("%s: objective %.4g", params, value)
             return value
 
-        start = np.array([math.log(3.0), 0.0])
-        result = minimize(objective, start, method="Nelder-Mead",
-                          options={"maxfev": max_evaluations, "xatol": 1e-3, "fatol": 1e-7})
-    best = {"c": float(math.exp(result.x[0])), "k": float(result.x[1])}
+        result = minimize(objective, np.array([START[n] for n in names]), method="Nelder-Mead",
+                          options={"maxfev": max_evaluations, "xatol": 1e-3, "fatol": 1e-8})
+    best = to_params(result.x, names)
     rms = math.sqrt(result.fun / (2 * len(training)))
     Path(out_yaml).write_text(yaml.safe_dump({
         "params": {**fixed, **best},
         "training": [case["name"] for case in training],
-        "fitted": sorted(best), "frozen_from_measurement": sorted(fixed),
+        "fitted": list(names), "frozen_from_measurement": sorted(fixed),
         "objective": "sum over training scenes of ycom_L and ycom_S errors squared (RMS over t / h)",
         "ycom_rms_error": rms, "evaluations": int(result.nfev), "converged": bool(result.success),
     }, sort_keys=False))
@@ -98,4 +107,4 @@ if __name__ == "__main__":
                      dem_timeseries=inputs.dem_timeseries[i], dem_run=inputs.dem_runs[i])
                 for i, name in enumerate(names)]
     main(training, measured_a(inputs.get("rheology")), snakemake.output.calibration, snakemake.output.trace,
-         snakemake.params.max_evaluations)
+         snakemake.params.fit, snakemake.params.max_evaluations)

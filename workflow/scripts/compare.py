@@ -42,17 +42,26 @@ def base_alignment(dem_profiles: pd.DataFrame) -> dict:
     the DEM solids fraction ramps up over the first diameter or two while the model's is full
     from its base. The model's base is put at the displacement height of that ramp,
     y_b = integral over the lower third of the layer of max(0, 1 - phi / phi_bulk) dy
-    (phi_bulk: median phi of the middle third; phi time-averaged over all windows), and it
-    holds the DEM solid volume above y = 0, integral phi dy. Model heights are y_DEM - y_b.
+    (phi_bulk: median phi of the middle third), and it holds the DEM solid volume above
+    y = 0, integral phi dy; both are evaluated per window and averaged over the windows.
+    Model heights are y_DEM - y_b.
     """
-    mean_phi = dem_profiles.dropna(subset=["phi"]).groupby("y")["phi"].mean().sort_index()
-    y, phi = mean_phi.index.to_numpy(), mean_phi.to_numpy()
-    bin_width = float(np.median(np.diff(y)))
-    height = y.max() + 0.5 * bin_width
-    phi_bulk = float(np.median(phi[(y > height / 3) & (y < 2 * height / 3)]))
-    lower = y < height / 3
-    offset = float(np.sum(np.clip(1.0 - phi[lower] / phi_bulk, 0.0, 1.0)) * bin_width)
-    return {"base_offset": offset, "phi_bulk": phi_bulk, "solid_volume_above_base": float(phi.sum() * bin_width)}
+    offsets, volumes, bulks = [], [], []
+    for _, window in dem_profiles.dropna(subset=["phi"]).groupby("t"):
+        window = window.sort_values("y")
+        y, phi = window["y"].to_numpy(), window["phi"].to_numpy()
+        widths = np.gradient(y) if len(y) > 1 else np.ones_like(y)
+        height = y.max() + 0.5 * widths[-1]
+        middle = (y > height / 3) & (y < 2 * height / 3)
+        if not middle.any():
+            continue
+        phi_bulk = float(np.median(phi[middle]))
+        lower = y < height / 3
+        offsets.append(float(np.sum(np.clip(1.0 - phi[lower] / phi_bulk, 0.0, 1.0) * widths[lower])))
+        volumes.append(float(np.sum(phi * widths)))
+        bulks.append(phi_bulk)
+    return {"base_offset": float(np.mean(offsets)), "phi_bulk": float(np.mean(bulks)),
+            "solid_volume_above_base": float(np.mean(volumes))}
 
 
 def model_in_dem_coordinates(frame: pd.DataFrame, offset: float, columns) -> pd.DataFrame:
