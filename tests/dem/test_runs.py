@@ -1,4 +1,5 @@
-"""Real LAMMPS on tiny chutes: conservation, frozen base, physics checks, resume, failures, launchers."""
+"""Real LAMMPS on tiny chutes: conservation, frozen base, physics checks, resume, failures,
+launchers, and the restitution each contact model gives a small and a large pair."""
 from __future__ import annotations
 
 import json
@@ -12,7 +13,8 @@ import pandas as pd
 import pytest
 import yaml
 
-from lammps_inputs import load_lammps, run_scene
+from continuum.scene import load_scene
+from lammps_inputs import generate, load_lammps, run_scene
 from lammps_inputs.generate import read_setup
 from lammps_inputs.runner import DemRunError, flow_restarts, restart_step
 
@@ -144,3 +146,31 @@ def test_mpi_and_openmp_runs_complete(tmp_path, launch):
     record = run_scene(scene, tmp_path, progress=quiet, **launch)
     assert record["status"] == "complete" and record["mpi"] == launch.get("mpi", 1)
     assert set(pd.read_csv(tmp_path / "timeseries.csv")["t"]) == {2.0}
+
+
+def normal_restitution(contact_file, diameter: float) -> float:
+    """Head-on collision of two equal spheres with the generated contact model, no gravity."""
+    lmp = load_lammps("-log", "none", "-screen", "none")
+    try:
+        for command in ["units lj", "atom_style sphere", "boundary p p f", "comm_modify vel yes",
+                        "region box block 0 20 0 20 0 20", "create_box 2 box",
+                        "create_atoms 1 single 8 10 10", f"create_atoms 1 single {8 + 1.05 * diameter} 10 10",
+                        f"set type 1 diameter {diameter} density {6 / np.pi}", "group flow type 1",
+                        f"include {contact_file}", "velocity all set 0 0 0",
+                        "velocity flow set 0.5 0 0 units box", "group right id 2",
+                        "velocity right set -0.5 0 0 units box", "fix move all nve/sphere",
+                        "timestep 1e-5", "run 20000"]:
+            lmp.command(command)
+        v = np.array(lmp.numpy.extract_atom("v"))
+        ids = np.array(lmp.numpy.extract_atom("id"))
+        left, right = v[ids == 1][0, 0], v[ids == 2][0, 0]
+        return (right - left) / 1.0  # approach speed was 1.0
+    finally:
+        lmp.close()
+
+
+@pytest.mark.parametrize("contact, large_pair", [("granular", 0.88), ("hooke_history", 0.70)])
+def test_restitution_per_pair_of_the_contact_models(tmp_path, contact, large_pair):
+    generate(load_scene(tiny_scene(dem={"contact": contact})), tmp_path)
+    assert normal_restitution(tmp_path / "in.contact", 1.0) == pytest.approx(0.88, abs=0.01)
+    assert normal_restitution(tmp_path / "in.contact", 2.0) == pytest.approx(large_pair, abs=0.01)
