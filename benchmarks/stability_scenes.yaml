@@ -9,7 +9,7 @@ base:
   initial: lnb
   t_end: 6000
   output_every: 100
-  continuum: {cells: 200, average: false}
+  continuum: {cells: 200, average: false, wall_limit_s: 120}
 cases:
   - {case: reference, what: "r 1.5, f 0.5, LNB, 25 deg, 24 d"}
   - {case: r3, what: "size ratio 3", size_ratio: 3.0}

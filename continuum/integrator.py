@@ -134,6 +134,7 @@ class BandedBDF:
         st = self.stats
         samples = np.asarray(sample_times, dtype=float)
         t, y = float(t0), np.array(y0, dtype=float)
+        self.t, self.y = t, y
         n = y.size
         f = self.rhs(t, y)
         st.rhs_evaluations += 1
@@ -195,7 +196,8 @@ class BandedBDF:
             st.steps += 1
             st.min_step, st.max_step = min(st.min_step, h), max(st.max_step, h)
             equal_steps += 1
-            t_old, t, y = t, t_new, y_new
+            t, y = t_new, y_new
+            self.t, self.y = t, y  # last accepted state, kept for a report if a later step fails
             jac_current = False
             diffs[order + 2] = d - diffs[order + 1]
             diffs[order + 1] = d

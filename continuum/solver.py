@@ -4,7 +4,8 @@
 profiles.csv, timeseries.csv and run.json (data contract, source = "continuum").
 
 Regimes, decided before solving from mu_target = tan(theta) / (1 - a tan(theta)):
-  mu_target <= mu_s   below yield: the layer stays at rest (creep at the scale eps)  -> "at_rest"
+  mu_target <= mu_s   below yield: the layer stays at rest (creep at the scale eps), no
+                      segregation equation is solved (no shear, so no flux)              -> "at_rest"
   mu_target >= mu_m   no friction can balance gravity: no steady state, the layer
                       accelerates (reported, with a warning; the run still completes) -> "no_steady_state"
   otherwise           "ok"; "failed" (with the reason) if the integrator cannot continue.
@@ -122,7 +123,10 @@ def build_model(scene: Scene, params: Parameters, numerics: Numerics, options: M
     prescribed = None
     if "prescribed_velocity" in options:
         prescribed = PrescribedVelocity.from_csv(options["prescribed_velocity"], scene)
-    segregating = not scene.monodisperse
+    # Below yield there is no shear in the model's eps -> 0 limit, hence no segregation
+    # flux and no diffusion: the species equation is left out (the creep at the eps scale
+    # would only feed round-off into it, and it made Newton fail on fine grids).
+    segregating = not scene.monodisperse and regime(scene, params)[0] != "at_rest"
     if prescribed is not None and not segregating:
         raise SceneError(f"scene '{scene.name}': field 'continuum.prescribed_velocity' leaves nothing "
                          "to solve in a monodisperse scene (no segregation equation)")
@@ -170,7 +174,8 @@ class _Accumulator:
         self.counts[span] += collect @ np.ones(len(rows))
 
     def means(self):
-        c = self.counts
+        """Means per output; outputs never reached (failed run) are NaN and dropped by the caller."""
+        c = np.where(self.counts > 0, self.counts, np.nan)
         return ({k: v / c[:, None] for k, v in self.sums.items()},
                 {k: v / c for k, v in self.series.items()})
 
@@ -214,6 +219,7 @@ def solve(scene_or_path: Scene | str | Path | Mapping[str, Any], progress: Calla
             on_samples=lambda ts, ys, first: acc.add(ts, ys, owner[first:first + len(ts)]),
             on_step=track, progress=progress, wall_limit=options.get("wall_limit_s"))
     except IntegrationError as err:
+        t_reached, state = integrator.t, integrator.y
         status, message = "failed", f"integration failed: {err}"
         warn(message)
     wall, cpu = time.perf_counter() - wall0, time.process_time() - cpu0

@@ -22,5 +22,6 @@ def test_reduced_stability_case(name, what, scene):
     assert row["completed"] and row["finite"]
     assert row["status"] == EXPECTED_STATUS.get(name, "ok")
     assert row["conservation_error"] < 1e-12
-    assert row["f_min"] >= -1e-10 and row["f_max"] <= 1 + 1e-10
+    if row["f_min"] is not None:   # None: no species equation (at rest, below yield)
+        assert row["f_min"] >= -1e-10 and row["f_max"] <= 1 + 1e-10
     assert row["diff_f"] < 0.1 and row["diff_vavg"] < 0.01
