@@ -173,7 +173,7 @@ def figure(table):
         ax.set_xlabel("wall time (s)")
         ax.set_ylabel(label)
         ax.grid(True, which="both", alpha=0.3)
-    axes[0].legend(fontsize=8, title="points: rtol 1e-3 (left) to 1e-7 (right)", title_fontsize=8)
+    axes[0].legend(fontsize=8, title="one point per rtol, 1e-3 ... 1e-7", title_fontsize=8)
     fig.suptitle("Continuum solver, reference case (r = 1.5, LNB, 25 deg, 24 d, t = 6000): "
                  "error against a 3200-cell reference")
     fig.savefig(OUT / "continuum_error_vs_runtime.png", dpi=120)
@@ -182,8 +182,12 @@ def figure(table):
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--quick", action="store_true", help="cells 25..200 and a 800-cell reference")
+    parser.add_argument("--replot", action="store_true", help="only redraw the figure from the CSV")
     args = parser.parse_args()
     OUT.mkdir(parents=True, exist_ok=True)
+    if args.replot:
+        figure(pd.read_csv(OUT / "continuum_error_vs_runtime.csv"))
+        return
     baseline_table()
     if args.quick:
         table = error_vs_runtime([25, 50, 100, 200], [1e-3, 1e-5, 1e-7], 800, 1e-9)
