@@ -47,13 +47,20 @@ def test_contract_files_of_each_source(results, name):
         assert set(prof["source"]) == set(series["source"]) == {source}
         assert json.loads((folder / "run.json").read_text())["wall_s"] > 0
         assert series["t"].max() == pytest.approx(scene["t_end"])
-        for column in ("f_L", "v_x", "phi"):
+        mono = scene["size_ratio"] == 1 or scene["f_large"] in (0, 1)
+        for column in ("v_x", "phi") if (mono and source == "dem") else ("f_L", "v_x", "phi"):
             assert np.isfinite(prof[column]).all(), f"{source} {column} has non-finite values"
-        assert prof["f_L"].between(0, 1).all()
-        assert prof["phi"].between(0.2, 0.75).all()
+        if mono and source == "dem":
+            assert prof["f_L"].isna().all()  # one species: nothing to bin, nothing invented
+        else:
+            assert prof["f_L"].between(0, 1).all()
+        assert prof["phi"].between(0.0, 0.75).all()
+        top = prof["y"].max()
+        bulk = prof[(prof["y"] > top / 3) & (prof["y"] < 2 * top / 3)]["phi"]
+        # Single bins layer (spiky at 0.5 d), the bulk mean is a dense flow's.
+        assert 0.50 < bulk.mean() < 0.64, f"{source}: bulk solids fraction {bulk.mean():.3f} not dense"
         for column in ("ycom_L", "ycom_S", "v_avg"):
             assert (series[column].dropna() >= 0).all()
-        mono = scene["size_ratio"] == 1 or scene["f_large"] in (0, 1)
         assert series["ycom_L" if scene["f_large"] == 1 else "ycom_S"].notna().all()
         if not mono:
             assert series["ycom_L"].notna().all() and series["ycom_S"].notna().all()
@@ -71,8 +78,9 @@ def test_metrics_and_report(results):
     absent = two_way["scene"].isin(mono) & two_way["quantity"].isin(["ycom_L", "f_L_profile"])  # one species
     assert np.isfinite(two_way.loc[~absent, "error"]).all()
     # Loose physical bounds: centre of mass within 25 % of the layer; f_L within 0.3 on average.
-    assert (two_way[two_way["quantity"].str.startswith("ycom")]["error"] < 0.25).all()
-    assert (two_way[two_way["quantity"] == "f_L_profile"]["error"] < 0.3).all()
+    present = two_way.loc[~absent]
+    assert (present[present["quantity"].str.startswith("ycom")]["error"] < 0.25).all()
+    assert (present[present["quantity"] == "f_L_profile"]["error"] < 0.3).all()
     assert (compared["dem_wall_s"] > 0).all() and (compared["continuum_wall_s"] > 0).all()
     runtime = pd.read_csv(results / "report/error_vs_runtime.csv")
     assert {"ycom_L_error", "dem_wall_s", "continuum_wall_s", "continuum_cells", "dem_atoms"} <= set(runtime.columns)
@@ -81,3 +89,22 @@ def test_metrics_and_report(results):
     for name in SCENES:
         for figure in ("f_L_profiles", "v_x_profiles", "ycom", "v_avg", "I_tau_profiles"):
             assert (results / name / "figures" / f"{figure}.png").stat().st_size > 5000
+
+
+def test_archived_dem_is_read_not_rerun(results, tmp_path):
+    archive = tmp_path / "archive"
+    run_snakemake("archive", "--cores", "1", "--configfile", str(CONFIG), "--config", f"dem_archive={archive}",
+                  workdir=results.parent)
+    dem_scenes = [n for n, s in SCENES.items() if "dem" in s]
+    for name in dem_scenes:
+        assert (archive / name / "profiles.csv").read_text() == (results / name / "dem/profiles.csv").read_text()
+    fresh = tmp_path / "fresh"
+    done = run_snakemake("-n", "--cores", "2", "--configfile", str(CONFIG), "--config", f"dem_archive={archive}",
+                         workdir=fresh)
+    assert "rule dem_run" not in done.stdout and "rule compare" in done.stdout
+    # An archived run of an older scene definition is not used: that scene's DEM reruns.
+    stale = archive / dem_scenes[0] / "scene.yaml"
+    stale.write_text(stale.read_text().replace("angle_deg: 25", "angle_deg: 26"))
+    done = run_snakemake("-n", "--cores", "2", "--configfile", str(CONFIG), "--config", f"dem_archive={archive}",
+                         workdir=fresh)
+    assert done.stdout.count("rule dem_run") == 1 and dem_scenes[0] in done.stdout

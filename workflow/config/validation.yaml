@@ -6,6 +6,7 @@ scenes:
 rheology:
   - workflow/scenes/validation/rheology/*.yaml
 results: results
+dem_archive: results/validation/dem
 one_way: true
 figure_times: 5
 dem: {threads: 1, mpi: 1, mem_mb: 2000, runtime_min: 120}

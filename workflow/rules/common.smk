@@ -1,5 +1,6 @@
 # Helpers shared by every stage: the configuration, the scene table and input functions.
 import glob
+import json
 import sys
 from pathlib import Path
 
@@ -16,6 +17,11 @@ from continuum.scene import SceneError, load_scene  # noqa: E402
 validate(config, REPO / "workflow/schemas/config.schema.yaml")
 RESULTS = config["results"]
 SCENE_SCHEMA = REPO / "workflow/schemas/scene.schema.yaml"
+
+
+# What a DEM run depends on: an archived run counts only while these are unchanged.
+DEM_KEYS = ("size_ratio", "f_large", "angle_deg", "layer_height", "initial", "t_end", "output_every", "dem")
+DEM_PARTS = ("profiles.csv", "timeseries.csv", "run.json")
 
 
 def _scene_paths(patterns):
@@ -44,6 +50,7 @@ def _load_scenes(patterns):
             )
         table[scene.name] = {
             "path": str(path),
+            "dem_definition": {k: raw.get(k) for k in DEM_KEYS},
             "size_ratio": scene.size_ratio,
             "dem": scene.dem is not None,
             "continuum": scene.continuum is not None,
@@ -87,13 +94,46 @@ def scene_role(name):
 def calibration_inputs(wildcards):
     files = {
         "scenes": [SCENES[name]["path"] for name in TRAINING_SCENES],
-        "dem_profiles": [f"{RESULTS}/{name}/dem/profiles.csv" for name in TRAINING_SCENES],
-        "dem_timeseries": [f"{RESULTS}/{name}/dem/timeseries.csv" for name in TRAINING_SCENES],
-        "dem_runs": [f"{RESULTS}/{name}/dem/run.json" for name in TRAINING_SCENES],
+        "dem_profiles": [dem_file(name, "profiles.csv") for name in TRAINING_SCENES],
+        "dem_timeseries": [dem_file(name, "timeseries.csv") for name in TRAINING_SCENES],
+        "dem_runs": [dem_file(name, "run.json") for name in TRAINING_SCENES],
     }
     if RHEOLOGY_SCENES and CALIBRATION.get("measured_a", True):
         files["rheology"] = f"{RESULTS}/validation/rheology_fit.csv"
     return files
+
+
+ARCHIVE = str(REPO / config["dem_archive"]) if config.get("dem_archive") else None
+
+
+def _archived(name):
+    """A complete DEM run of exactly this scene, committed under the archive folder."""
+    if not ARCHIVE or not SCENES[name]["dem"]:
+        return False
+    folder = Path(ARCHIVE) / name
+    try:
+        same = yaml.safe_load((folder / "scene.yaml").read_text()) == SCENES[name]["dem_definition"]
+        complete = json.loads((folder / "run.json").read_text()).get("status") == "complete"
+    except (OSError, ValueError):
+        return False
+    if not same:
+        print(f"chute-seg: archived DEM of {name!r} is of an older scene definition; DEM will rerun",
+              file=sys.stderr)
+    return same and complete
+
+
+ARCHIVED = [name for name in DEM_SCENES if _archived(name)]
+TO_ARCHIVE = [name for name in DEM_SCENES if ARCHIVE and name not in ARCHIVED]
+
+
+def dem_file(scene, part):
+    """A DEM output of a scene (part: profiles.csv, timeseries.csv, run.json or benchmark):
+    from the archive where the scene's run is archived, else from this run's results."""
+    if scene in ARCHIVED:
+        return f"{ARCHIVE}/{scene}/" + ("dem_run.tsv" if part == "benchmark" else part)
+    if part == "benchmark":
+        return f"{RESULTS}/{scene}/benchmarks/dem_run.tsv"
+    return f"{RESULTS}/{scene}/dem/{part}"
 
 
 FIGURES = ["f_L_profiles", "v_x_profiles", "ycom", "v_avg", "I_tau_profiles"]
@@ -131,10 +171,12 @@ def comparison_inputs(wildcards):
     """Contract files and run records of every source of a scene, by name."""
     files = {}
     for source in sources_of(wildcards.scene):
-        parts = ("profiles.csv", "timeseries.csv", "run.json") + (("scene.yaml",) if source != "dem" else ())
-        for part in parts:
+        if source == "dem":
+            for part in DEM_PARTS + ("benchmark",):
+                files[f"dem_{part.split('.')[0]}"] = dem_file(wildcards.scene, part)
+            continue
+        for part in ("profiles.csv", "timeseries.csv", "run.json", "scene.yaml"):
             files[f"{source}_{part.split('.')[0]}"] = f"{RESULTS}/{wildcards.scene}/{source}/{part}"
-    for source in sources_of(wildcards.scene):
         files[f"{source}_benchmark"] = f"{RESULTS}/{wildcards.scene}/benchmarks/{source}_run.tsv"
     return files
 
@@ -146,8 +188,8 @@ def continuum_scene_inputs(wildcards):
     if CALIBRATION:
         files["calibration"] = f"{RESULTS}/validation/calibration.yaml"
     if SCENES[wildcards.scene]["dem"]:
-        files["dem_profiles"] = f"{RESULTS}/{wildcards.scene}/dem/profiles.csv"
-        files["dem_run"] = f"{RESULTS}/{wildcards.scene}/dem/run.json"
+        files["dem_profiles"] = dem_file(wildcards.scene, "profiles.csv")
+        files["dem_run"] = dem_file(wildcards.scene, "run.json")
     return files
 
 

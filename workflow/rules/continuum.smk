@@ -20,7 +20,7 @@ rule continuum_scene:
 rule continuum_oneway_scene:
     input:
         scene=rules.continuum_scene.output.scene,
-        dem_profiles=rules.dem_bin.output.profiles,
+        dem_profiles=lambda wildcards: dem_file(wildcards.scene, "profiles.csv"),
     output:
         scene=f"{RESULTS}/{{scene}}/continuum_oneway/scene.yaml",
         velocity=f"{RESULTS}/{{scene}}/continuum_oneway/prescribed_velocity.csv",

@@ -56,3 +56,35 @@ rule dem_bin:
         "../../envs/dem.yaml"
     shell:
         "python -m lammps_inputs bin {params.out} > {log} 2>&1"
+
+
+rule archive_dem:
+    """Copy a finished DEM run (contract files, run record, benchmark, generated inputs) into the
+    committed archive (config `dem_archive`); the pipeline then reads it and never reruns it."""
+    input:
+        profiles=rules.dem_bin.output.profiles,
+        timeseries=rules.dem_bin.output.timeseries,
+        run=rules.dem_run.output[0],
+        benchmark=f"{RESULTS}/{{scene}}/benchmarks/dem_run.tsv",
+        lammps_input=rules.dem_generate.output[0],
+    output:
+        **{part.split(".")[0]: f"{ARCHIVE}/{{scene}}/{part}" for part in DEM_PARTS},
+        benchmark=f"{ARCHIVE}/{{scene}}/dem_run.tsv",
+        lammps_input=f"{ARCHIVE}/{{scene}}/in.chute",
+        scene=f"{ARCHIVE}/{{scene}}/scene.yaml",
+    params:
+        definition=lambda wildcards: SCENES[wildcards.scene]["dem_definition"],
+    wildcard_constraints:
+        scene=_alternatives(TO_ARCHIVE),
+    log:
+        f"{RESULTS}/{{scene}}/logs/archive_dem.log",
+    conda:
+        "../../envs/continuum.yaml"
+    script:
+        "../scripts/archive_dem.py"
+
+
+rule archive:
+    """Target: archive every DEM run of this config that is not archived yet."""
+    input:
+        expand(f"{ARCHIVE}/{{scene}}/run.json", scene=TO_ARCHIVE),

@@ -3,7 +3,7 @@
 
 rule rheology_fit:
     input:
-        profiles=expand(f"{RESULTS}/{{scene}}/dem/profiles.csv", scene=RHEOLOGY_SCENES),
+        profiles=[dem_file(name, "profiles.csv") for name in RHEOLOGY_SCENES],
         scenes=[SCENES[name]["path"] for name in RHEOLOGY_SCENES],
     output:
         table=f"{RESULTS}/validation/rheology_fit.csv",

@@ -34,6 +34,13 @@ properties:
       max_evaluations: {type: integer, minimum: 4, default: 60}
     required: [training]
     additionalProperties: false
+  dem_archive:
+    description: >
+      folder (relative to the repository) of committed DEM runs; a scene whose complete run is
+      archived there, for the same scene definition, reads it instead of running DEM.
+      `snakemake archive` adds the runs of this config that are not archived yet.
+    type: [string, "null"]
+    default: null
   results:
     description: folder that receives every output (SPEC layout below it)
     type: string

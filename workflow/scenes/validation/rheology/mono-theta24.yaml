@@ -5,7 +5,7 @@ f_large: 0.0
 angle_deg: 24
 layer_height: 20
 initial: mixed
-t_end: 400
+t_end: 300
 output_every: 2
 continuum: {cells: 100}
-dem: {box: [8, 8], seed: 1}
+dem: {box: [6, 6], seed: 1}
