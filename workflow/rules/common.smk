@@ -202,8 +202,16 @@ def final_outputs():
         f"{RESULTS}/report/error_vs_runtime.png",
         f"{RESULTS}/report/report.html",
     ]
+    return per_scene + spanning + list(validation_outputs().values())
+
+
+def validation_outputs():
+    """What the validation stage makes under this config, by name."""
+    files = {}
     if RHEOLOGY_SCENES:
-        spanning += [f"{RESULTS}/validation/rheology_fit.csv", f"{RESULTS}/validation/rheology_fit.png"]
+        files["rheology_table"] = f"{RESULTS}/validation/rheology_fit.csv"
+        files["rheology_figure"] = f"{RESULTS}/validation/rheology_fit.png"
     if CALIBRATION:
-        spanning += [f"{RESULTS}/validation/calibration.yaml", f"{RESULTS}/validation/validation_metrics.csv"]
-    return per_scene + spanning
+        files["calibration"] = f"{RESULTS}/validation/calibration.yaml"
+        files["validation_table"] = f"{RESULTS}/validation/validation_metrics.csv"
+    return files

@@ -26,6 +26,7 @@ rule html_report:
         table=rules.collect_metrics.output.table,
         figure=rules.collect_metrics.output.figure,
         figures=expand(f"{RESULTS}/{{scene}}/figures/{{figure}}.png", scene=SCENES, figure=FIGURES),
+        **validation_outputs(),
     output:
         f"{RESULTS}/report/report.html",
     params:

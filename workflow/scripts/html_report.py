@@ -5,6 +5,7 @@ import html
 from pathlib import Path
 
 import pandas as pd
+import yaml
 
 
 def image(path: str) -> str:
@@ -17,18 +18,39 @@ def caption(report_dir: Path, name: str) -> str:
     return f"<p class=caption>{html.escape(' '.join(text.split()))}</p>"
 
 
-def main(metrics_csv, runtime_csv, runtime_png, figures, report_dir, out):
+def table(path) -> str:
+    return pd.read_csv(path).to_html(index=False, float_format=lambda v: f"{v:.4g}", na_rep="")
+
+
+def validation_section(files: dict, report_dir: Path) -> list:
+    """Rheology check, calibration and validation table, where this config made them."""
+    parts = []
+    if "rheology_figure" in files:
+        parts += ["<h2>DEM rheology against the published one</h2>", caption(report_dir, "rheology_fit"),
+                  image(files["rheology_figure"]), table(files["rheology_table"])]
+    if "validation_table" in files:
+        calibration = yaml.safe_load(Path(files["calibration"]).read_text())
+        fitted = ", ".join(f"{name} = {calibration['params'][name]:.4g}" for name in calibration["fitted"])
+        frozen = ", ".join(calibration["frozen_from_measurement"]) or "none"
+        parts += ["<h2>Validation: calibrated on training scenes, tested on held-back scenes</h2>",
+                  caption(report_dir, "validation_metrics"),
+                  f"<p>Training scenes: {html.escape(', '.join(calibration['training']))}. Fitted: "
+                  f"{html.escape(fitted)}; frozen from DEM measurement: {html.escape(frozen)}.</p>",
+                  table(files["validation_table"])]
+    return parts
+
+
+def main(metrics_csv, runtime_csv, runtime_png, figures, report_dir, out, validation=None):
     report_dir = Path(report_dir)
-    metrics = pd.read_csv(metrics_csv)
     parts = ["<!doctype html><html><head><meta charset=utf-8><title>chute-seg validation report</title>",
              "<style>body{font-family:sans-serif;max-width:1100px;margin:auto}table{border-collapse:collapse;"
              "font-size:12px}td,th{border:1px solid #ccc;padding:2px 6px}.caption{font-size:13px;color:#333}"
              "</style></head><body><h1>chute-seg validation report</h1>",
              caption(report_dir, "workflow"),
              "<h2>Metrics (all scenes)</h2>", caption(report_dir, "metrics"),
-             metrics.to_html(index=False, float_format=lambda v: f"{v:.4g}", na_rep=""),
+             table(metrics_csv),
              "<h2>Error against run time</h2>", caption(report_dir, "error_vs_runtime"), image(runtime_png),
-             pd.read_csv(runtime_csv).to_html(index=False, float_format=lambda v: f"{v:.4g}", na_rep="")]
+             table(runtime_csv), *validation_section(validation or {}, report_dir)]
     by_scene = {}
     for path in figures:
         by_scene.setdefault(Path(path).parent.parent.name, []).append(path)
@@ -41,5 +63,7 @@ def main(metrics_csv, runtime_csv, runtime_png, figures, report_dir, out):
 
 
 if __name__ == "__main__":
+    validation_keys = ("rheology_table", "rheology_figure", "calibration", "validation_table")
     main(snakemake.input.metrics, snakemake.input.table, snakemake.input.figure, snakemake.input.figures,
-         snakemake.params.report_dir, snakemake.output[0])
+         snakemake.params.report_dir, snakemake.output[0],
+         {key: snakemake.input[key] for key in validation_keys if key in snakemake.input.keys()})
