@@ -75,6 +75,8 @@ def run_case(name: str, what: str, scene: dict) -> dict:
                message=rec["message"] if rec["status"] != "ok" else "", cells=rec["cells"],
                t_end=scene["t_end"], t_reached=rec["t_reached"], wall_s=rec["wall_s"],
                wall_s_2N=fine.record["wall_s"], status_2N=fine.record["status"],
+               t_reached_2N=fine.record["t_reached"],
+               message_2N=fine.record["message"] if fine.record["status"] == "failed" else "",
                steps=rec["solver"]["steps"],
                rejected=rec["solver"]["rejected_steps"], jacobians=rec["solver"]["jacobian_evaluations"],
                conservation_error=rec["conservation"]["relative_error"],
@@ -95,7 +97,7 @@ def run_case(name: str, what: str, scene: dict) -> dict:
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--reduced", action="store_true", help="small grids, short horizons (as the tests)")
-    parser.add_argument("--only", nargs="*", help="run only these cases")
+    parser.add_argument("--only", nargs="*", help="run only these cases (their rows replace those in --out)")
     parser.add_argument("--out", type=Path, default=OUT, help=f"CSV to write (default {OUT.relative_to(ROOT)})")
     args = parser.parse_args(argv)
     rows = []
@@ -108,7 +110,13 @@ def main(argv=None):
               f"cons {row['conservation_error']:.1e}  f in [{row['f_min']}, {row['f_max']}]  "
               f"dN/2N f {row['diff_f']:.1e} ycom {row['diff_ycom']:.1e} v {row['diff_vavg']:.1e}", flush=True)
     args.out.parent.mkdir(parents=True, exist_ok=True)
-    pd.DataFrame(rows).to_csv(args.out, index=False, float_format="%.4g")
+    table = pd.DataFrame(rows)
+    if args.only and args.out.exists():  # replace only the rerun cases, keep the order of the suite
+        old = pd.read_csv(args.out)
+        table = pd.concat([old[~old["case"].isin(table["case"])], table])
+        order = [name for name, _, _ in load_cases()]
+        table = table.set_index("case").loc[[c for c in order if c in set(table["case"])]].reset_index()
+    table.to_csv(args.out, index=False, float_format="%.4g")
 
 
 if __name__ == "__main__":
