@@ -7,10 +7,10 @@ import sys
 
 from continuum.scene import SceneError, load_scene
 
-from .binning import BinningError
+from .binning import BinningError, write_contract
 from .generate import generate
 from .packing import OverlapError
-from .runner import DemRunError, rebin, run_scene
+from .runner import DemRunError, run_scene
 
 
 def _stop(signum, frame):
@@ -41,7 +41,7 @@ def main(argv: list[str] | None = None) -> int:
                 parser.error("--threads and --mpi must be >= 1")
             run_scene(args.scene, args.out, threads=args.threads, mpi=args.mpi, raw_only=args.raw_only)
         else:
-            rebin(args.dir)
+            write_contract(args.dir)
     except (SceneError, OverlapError, DemRunError, BinningError) as err:
         print(f"error: {err}", file=sys.stderr)
         return 1

@@ -191,12 +191,15 @@ def bin_outputs(out_dir: str | Path) -> tuple[pd.DataFrame, pd.DataFrame]:
     return pd.concat(profiles, ignore_index=True), pd.DataFrame(rows)
 
 
-def write_contract(out_dir: str | Path) -> tuple[pd.DataFrame, pd.DataFrame]:
-    """Bin the raw outputs of out_dir into out_dir/profiles.csv and out_dir/timeseries.csv."""
-    profiles, series = bin_outputs(out_dir)
+def write_contract(out_dir: str | Path, profiles: pd.DataFrame | None = None,
+                   series: pd.DataFrame | None = None) -> None:
+    """out_dir/profiles.csv and out_dir/timeseries.csv from the given frames, or from the raw
+    outputs of out_dir (never reruns DEM and never touches run.json, which the pipeline's
+    binning rule reads as its input)."""
+    if profiles is None or series is None:
+        profiles, series = bin_outputs(out_dir)
     write_profiles(profiles, Path(out_dir) / "profiles.csv")
     write_timeseries(series, Path(out_dir) / "timeseries.csv")
-    return profiles, series
 
 
 SLIP_WINDOWS = 5

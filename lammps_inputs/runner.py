@@ -24,7 +24,7 @@ from typing import Callable
 from continuum.contract import write_run_json
 from continuum.scene import Scene, load_scene
 
-from .binning import slip, write_contract
+from .binning import bin_outputs, slip, write_contract
 from .generate import INPUT_FILES, SETUP_FILE, generate, read_setup, scene_fingerprint
 from .lammps_env import lmp_binary, mpiexec, subprocess_env
 from .settings import DemSettings, load_dem_settings
@@ -268,17 +268,6 @@ def provenance(scene: Scene, setup: dict, settings: DemSettings, out: Path, laun
     }
 
 
-def rebin(out_dir: str | Path) -> dict:
-    """Contract CSVs from the raw outputs in out_dir (never reruns DEM); run.json gains the slip."""
-    out = Path(out_dir)
-    profiles, _ = write_contract(out)
-    record = read_record(out)
-    if record:
-        record.update(**slip(profiles), outputs="contract")
-        write_run_json(record, out / "run.json")
-    return record
-
-
 def run_scene(scene_source, out_dir: str | Path, threads: int = 1, mpi: int = 1, raw_only: bool = False,
               progress: Callable[[str], None] | None = None) -> dict:
     """Generate (if needed), settle, flow to t_end (resuming), bin, record. Returns run.json's record."""
@@ -321,9 +310,14 @@ def run_scene(scene_source, out_dir: str | Path, threads: int = 1, mpi: int = 1,
         record["lammps_version"] = lammps_version(out)
         if flow(out, setup, settings, launch, progress, checkpoint):
             record["restarts_used"] += 1
-        if settings.diagnostics and not raw_only:
-            profiles, _ = write_contract(out)
-            record.update(slip(profiles))
+        if settings.diagnostics:
+            # binned either way, for the slip in run.json; written only when asked for
+            profiles, series = bin_outputs(out)
+            first = profiles[profiles["t"] == profiles["t"].min()]
+            top_edge = float(first["y"].max() + setup["bins"]["width"] / 2.0)  # the free surface
+            record.update(slip(profiles), layer_height_first_window=top_edge)
+            if not raw_only:
+                write_contract(out, profiles, series)
     except BaseException as err:  # SIGTERM and Ctrl-C too: never left looking complete
         write_run_json({**record, "status": "failed", "error": str(err) or type(err).__name__, **costs()},
                        out / "run.json")

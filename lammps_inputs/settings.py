@@ -173,7 +173,9 @@ def load_dem_settings(scene: Scene) -> DemSettings:
                               "a positive multiple of dt (dumps are written only when this is set)")
     bin_width = _number(scene, raw, "bin_width", 0.5, lambda v: 0 < v <= scene.layer_height / 4,
                         f"0 < bin_width <= layer_height / 4 = {scene.layer_height / 4:g}")
-    packing_fraction = _number(scene, raw, "packing_fraction", 0.6, lambda v: 0.3 <= v <= 0.74,
+    # 0.56: solid volume per area over the free-surface height measured at t = 2 here
+    # (0.546 to 0.566 over four scenes, r = 1 to 2, 8 d to 16 d layers)
+    packing_fraction = _number(scene, raw, "packing_fraction", 0.56, lambda v: 0.3 <= v <= 0.74,
                                "0.3 <= packing_fraction <= 0.74 (settled volume fraction used to size the layer)")
     base_jitter = _number(scene, raw, "base_jitter", 0.3, lambda v: 0 <= v <= 0.5,
                           "0 <= base_jitter <= 0.5, base height spread in base diameters")
