@@ -129,8 +129,8 @@ def load_dem_settings(scene: Scene) -> DemSettings:
     if (not isinstance(box, (list, tuple)) or len(box) != 2
             or any(isinstance(v, bool) or not isinstance(v, (int, float)) for v in box)):
         raise _fail(scene, "box", f"= {box!r} must be [Lx, Ly], two numbers in small diameters")
-    if min(box) < 3.0 * d_max:
-        raise _fail(scene, "box", f"= {list(box)!r} is out of range (allowed: Lx, Ly >= 3 d_L = {3 * d_max:g})")
+    if min(box) < 2.0 * d_max:  # smaller, a sphere would touch its own periodic image's neighbours
+        raise _fail(scene, "box", f"= {list(box)!r} is out of range (allowed: Lx, Ly >= 2 d_L = {2 * d_max:g})")
 
     seed = raw.get("seed", 12345)
     if isinstance(seed, bool) or not isinstance(seed, int) or not 1 <= seed < 2 ** 31:

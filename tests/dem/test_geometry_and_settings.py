@@ -18,7 +18,7 @@ from .conftest import tiny_scene
 
 
 @pytest.mark.parametrize("field, value", [
-    ("box", [2, 20]), ("box", "big"), ("seed", -1), ("contact", "hertz"), ("dt", 0.01),
+    ("box", [3.9, 20]), ("box", "big"), ("seed", -1), ("contact", "hertz"), ("dt", 0.01),
     ("dt", 0.00015), ("restart_every", 3), ("bin_width", 0), ("base_jitter", 2), ("wall", True),
     ("diagnostics", "yes"), ("restitution", 1.5),
 ])
@@ -34,13 +34,13 @@ def test_invalid_dem_field_fails_before_lammps_naming_the_field(tmp_path, field,
     (1.0, 0.0, "mixed"), (2.0, 1.0, "lnb"),
 ])
 def test_packing_has_target_composition_and_no_overlaps(r, f_large, initial):
-    scene = load_scene(tiny_scene(size_ratio=r, f_large=f_large, initial=initial, dem={"box": [10, 9.3]}))
+    scene = load_scene(tiny_scene(size_ratio=r, f_large=f_large, initial=initial, dem={"box": [7, 6.3]}))
     packing = build_packing(scene, load_dem_settings(scene))  # raises OverlapError on any overlap
     if r > 1.0:
         assert packing.f_large_achieved == pytest.approx(f_large, abs=0.03)
     flowing = packing.species != "B"
     assert (packing.position[flowing, 2] > packing.base_reference_z - packing.base_diameter).all()
-    assert (packing.position[:, :2] >= 0).all() and (packing.position[:, 0] < 10).all()
+    assert (packing.position[:, :2] >= 0).all() and (packing.position[:, 0] < 7).all()
 
 
 def test_layer_order_follows_the_arrangement():
