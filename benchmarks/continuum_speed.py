@@ -55,7 +55,7 @@ def make_model(cells: int):
     scene = load_scene(dict(REFERENCE_CASE, continuum={"cells": cells, "average": False}))
     params = parameters_for(scene)
     numerics, options = numerics_for(scene)
-    model, state0 = build_model(scene, params, numerics, options, warn=lambda m: None)
+    model, state0 = build_model(scene, params, numerics, options)
     return scene, model, state0
 
 

@@ -13,7 +13,6 @@ Regimes, decided before solving from mu_target = tan(theta) / (1 - a tan(theta))
 from __future__ import annotations
 
 import math
-import os
 import time
 import warnings
 from dataclasses import dataclass, field, asdict
@@ -115,8 +114,8 @@ def _snapshots(times: np.ndarray, average: bool) -> tuple[np.ndarray, np.ndarray
     return samples[order], owner[order]
 
 
-def build_model(scene: Scene, params: Parameters, numerics: Numerics, options: Mapping[str, Any],
-                warn: Callable[[str], None]) -> tuple[ChuteModel, np.ndarray]:
+def build_model(scene: Scene, params: Parameters, numerics: Numerics,
+                options: Mapping[str, Any]) -> tuple[ChuteModel, np.ndarray]:
     """The model and its initial state for a scene."""
     solid_volume, f0 = initial_state(scene, params, numerics.cells, options.get("solid_volume_per_area"))
     grid = MassGrid(numerics.cells, solid_volume)
@@ -193,7 +192,7 @@ def solve(scene_or_path: Scene | str | Path | Mapping[str, Any], progress: Calla
     status, message = regime(scene, params)
     if status == "no_steady_state":
         warn(message)
-    model, state0 = build_model(scene, params, numerics, options, warn)
+    model, state0 = build_model(scene, params, numerics, options)
     f_initial = float(np.mean(model.fields(0.0, state0)[1]))  # equal-mass cells
     if abs(f_initial - scene.f_large) > 0.01:
         warn(f"the initial profile holds f_L^T = {f_initial:.4f}, not the scene's f_large = "

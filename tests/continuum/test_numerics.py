@@ -14,7 +14,7 @@ def _model(scene_factory, **changes):
     scene = load_scene(scene_factory(**changes))
     params = parameters_for(scene)
     numerics, options = numerics_for(scene)
-    return build_model(scene, params, numerics, options, warn=lambda m: None)
+    return build_model(scene, params, numerics, options)
 
 
 def _dense(model, ab):

@@ -1,7 +1,6 @@
 """Invalid scenes fail before solving with messages naming the field; initial states."""
 from __future__ import annotations
 
-import warnings
 
 import numpy as np
 import pytest
