@@ -3,7 +3,7 @@ VENV ?= .venv
 PY := $(VENV)/bin/python
 CORES ?= 2
 
-.PHONY: run test report
+.PHONY: run test report bench
 
 $(VENV)/.installed: requirements.txt pyproject.toml
 	python3 -m venv $(VENV)
@@ -21,3 +21,7 @@ report: $(VENV)/.installed
 test: $(VENV)/.installed
 	$(PY) -m pytest
 
+bench: $(VENV)/.installed
+	$(PY) benchmarks/continuum_speed.py
+	$(PY) benchmarks/stability.py
+	$(PY) -m benchmarks.dem_throughput --time 8 --parallel --repeats 3
