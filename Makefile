@@ -2,6 +2,8 @@
 VENV ?= .venv
 PY := $(VENV)/bin/python
 CORES ?= 2
+# Rules call `python`, `lmp` and `snakemake` of the virtual environment, as if it were activated.
+export PATH := $(abspath $(VENV))/bin:$(PATH)
 
 .PHONY: run test report bench
 
