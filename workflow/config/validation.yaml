@@ -11,7 +11,7 @@ one_way: true
 figure_times: 5
 dem: {threads: 1, mpi: 1, mem_mb: 2000, runtime_min: 120}
 calibration:
-  training: [r1.5-lnb-f0.50-reduced, r2-lnb-f0.50-reduced]
+  training: [r1.5-lnb-f0.50-reduced]  # one training scene: every other mixture is held back
   fit: [c]
   measured_a: true
   max_evaluations: 60
