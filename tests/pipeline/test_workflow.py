@@ -42,10 +42,12 @@ def test_lint_is_clean():
 def test_every_scene_set_plans(config, tmp_path):
     done = run_snakemake("-n", "--cores", "2", "--configfile", str(config), workdir=tmp_path)
     jobs = planned_jobs(done.stdout)
-    scenes = [yaml.safe_load(p.read_text()) for pattern in yaml.safe_load(config.read_text())["scenes"]
-              for p in REPO.glob(pattern)]
+    settings = yaml.safe_load(config.read_text())
+    scenes = [yaml.safe_load(p.read_text()) for pattern in settings["scenes"] for p in REPO.glob(pattern)]
+    archive = REPO / settings["dem_archive"] if settings.get("dem_archive") else None
+    archived = {s["name"] for s in scenes if archive and (archive / s["name"] / "run.json").exists()}
     assert jobs["figures"] == jobs["compare"] == len(scenes)
-    assert jobs.get("dem_run", 0) == sum("dem" in s for s in scenes)
+    assert jobs.get("dem_run", 0) == sum("dem" in s and s["name"] not in archived for s in scenes)
     assert jobs["html_report"] == 1
 
 
