@@ -4,6 +4,7 @@ import importlib.util
 import json
 import sys
 
+import numpy as np
 import pandas as pd
 import pytest
 import yaml
@@ -17,7 +18,24 @@ calibrate = importlib.util.module_from_spec(spec)
 spec.loader.exec_module(calibrate)
 
 
-def synthetic_training(tmp_path, truth, f_large=0.5):
+def as_binned_dem(profiles: pd.DataFrame, series: pd.DataFrame, base_offset: float, width=0.5):
+    """The model's output as DEM would bin it: 0.5 d bins in DEM heights, with the model's base
+    at DEM height base_offset (one empty bin of phi = 0 below it, as spheres nesting in a
+    bumpy base leave one)."""
+    rows = []
+    for t, at in profiles.groupby("t"):
+        at = at.sort_values("y")
+        top = at["y"].max()
+        for y in np.arange(width / 2, top + base_offset, width):
+            inside = y >= base_offset
+            rows.append(dict(source="dem", t=t, y=y, phi=np.interp(y - base_offset, at["y"], at["phi"]) if inside else 0.0,
+                             f_L=np.interp(y - base_offset, at["y"], at["f_L"]) if inside else np.nan,
+                             v_x=np.interp(y - base_offset, at["y"], at["v_x"]) if inside else 0.0))
+    moved = series.assign(source="dem", ycom_L=series["ycom_L"] + base_offset, ycom_S=series["ycom_S"] + base_offset)
+    return pd.DataFrame(rows), moved
+
+
+def synthetic_training(tmp_path, truth, f_large=0.5, base_offset=0.0):
     """A training case whose 'DEM' is the model run with the closure constants `truth`."""
     name = f"synthetic-f{f_large}"
     scene = dict(name=name, size_ratio=1.5, f_large=f_large, angle_deg=25, layer_height=12, initial="lnb",
@@ -26,8 +44,11 @@ def synthetic_training(tmp_path, truth, f_large=0.5):
     scene_path.write_text(yaml.safe_dump(scene))
     dem = tmp_path / f"dem-{name}"
     record = run_scene(dict(scene, params=truth), dem)
-    for part in ("profiles", "timeseries"):
-        pd.read_csv(dem / f"{part}.csv").assign(source="dem").to_csv(dem / f"{part}.csv", index=False)
+    profiles, series = pd.read_csv(dem / "profiles.csv"), pd.read_csv(dem / "timeseries.csv")
+    if base_offset:
+        profiles, series = as_binned_dem(profiles, series, base_offset)
+    profiles.assign(source="dem").to_csv(dem / "profiles.csv", index=False)
+    series.assign(source="dem").to_csv(dem / "timeseries.csv", index=False)
     (dem / "run.json").write_text(json.dumps({"solid_volume_per_area": record["solid_volume_per_area"]}))
     return dict(name=name, scene=scene_path, dem_profiles=dem / "profiles.csv",
                 dem_timeseries=dem / "timeseries.csv", dem_run=dem / "run.json")
@@ -39,7 +60,7 @@ def test_recovers_the_drag_coefficient(tmp_path):
     calibrate.main(training, {}, out, tmp_path / "trace.csv", names=("c",), max_evaluations=40)
     result = yaml.safe_load(out.read_text())
     assert result["params"]["c"] == pytest.approx(5.0, rel=0.03)
-    assert result["ycom_rms_error"] < 2e-3
+    assert result["ycom_change_rms_error"] < 2e-3
     assert result["training"] == [training[0]["name"]]
 
 
@@ -52,3 +73,13 @@ def test_measured_values_are_frozen_not_fitted(tmp_path):
     assert result["params"]["c"] == pytest.approx(3.0, rel=0.03)
     trace = pd.read_csv(tmp_path / "trace.csv")
     assert "a" not in trace.columns  # a was never a search variable
+
+
+def test_recovers_the_drag_coefficient_above_a_bumpy_base(tmp_path):
+    """'DEM' whose base sits 0.5 d above y = 0: the fit must score the model in DEM heights."""
+    training = [synthetic_training(tmp_path, {"c": 5.0}, base_offset=0.5)]
+    out = tmp_path / "calibration.yaml"
+    calibrate.main(training, {}, out, tmp_path / "trace.csv", names=("c",), max_evaluations=40)
+    result = yaml.safe_load(out.read_text())
+    assert result["params"]["c"] == pytest.approx(5.0, rel=0.05)
+    assert result["ycom_change_rms_error"] < 3e-3

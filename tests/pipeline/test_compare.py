@@ -60,10 +60,38 @@ def test_known_offsets_give_known_errors():
 
 
 def test_noise_estimate_recovers_white_noise_on_a_trend():
+    """A trend as large as the noise per window (first differences would report 0.28)."""
     rng = np.random.default_rng(0)
     t = np.arange(2000.0)
-    noisy = 3.0 + 1e-3 * t + rng.normal(0, 0.2, t.size)
-    assert compare.successive_noise(noisy) == pytest.approx(0.2, rel=0.05)
+    noisy = 3.0 + 0.2 * t + 2.0 * np.sin(t / 60.0) + rng.normal(0, 0.2, t.size)
+    assert compare.window_noise(noisy) == pytest.approx(0.2, rel=0.05)
+
+
+def test_bins_outside_the_model_layer_are_not_scored():
+    """DEM bins below the model base or above its surface are left out, never padded."""
+    dem = profiles("dem", TIMES, np.arange(0.25, 12.0, 0.5), lambda t, y: 0.5 + 0 * y, lambda t, y: y)
+    model = profiles("continuum", TIMES, np.linspace(1.0, 10.0, 50), lambda t, y: 0.5 + 0 * y, lambda t, y: y)
+    m, d = compare.model_on_dem_grid(model, dem, "f_L")
+    assert d.shape == (len(TIMES), 24)
+    scored = np.isfinite(m).all(axis=0)
+    assert scored.sum() == 18  # bins 1.25 .. 9.75 lie inside the model's 1..10
+    assert np.nanmax(np.abs(m - d)) < 1e-12
+
+
+def test_scene_errors_moves_the_model_by_the_base_offset():
+    f = lambda t, y: 0.5 + 0.3 * np.tanh((y - 5) / 2)  # noqa: E731
+    v = lambda t, y: y  # noqa: E731
+    dem = profiles("dem", TIMES, Y_DEM, f, v)
+    offset = 0.6
+    model = profiles("continuum", TIMES, Y_MODEL, lambda t, y: f(t, y + offset), lambda t, y: y + offset)
+    dem_s = series("dem", TIMES, lambda t: 6 + 0 * t, lambda t: 4 + 0 * t, lambda t: 10 + 0 * t)
+    model_s = series("continuum", TIMES, lambda t: 6 - offset + 0 * t, lambda t: 4 - offset + 0 * t,
+                     lambda t: 10 + 0 * t)
+    found = compare.scene_errors(model, model_s, dem, dem_s, offset)
+    assert found["ycom_L"][0] == pytest.approx(0.0, abs=1e-12)
+    assert found["f_L_profile"][0] < 2e-3
+    unmoved = compare.scene_errors(model, model_s, dem, dem_s, 0.0)
+    assert unmoved["ycom_L"][0] == pytest.approx(offset / compare.layer_height(dem), rel=1e-6)
 
 
 def test_layer_height_is_top_of_highest_bin():

@@ -1,9 +1,11 @@
 """Calibrate the closure constants the paper does not state, on training scenes only.
 
 The drag coefficient c (and, where asked, the constant k of v_seg ~ (1 - f_L)(1 + k f_L) / c)
-is fitted by minimising, over the training scenes, the squared ycom error of both species (RMS over the DEM
-output times, as a fraction of the DEM layer height: the headline metric of the report), with
-the model run exactly as in the pipeline (DEM initial profile and amount of material). The
+is fitted by minimising, over the training scenes, the squared error of both species' ycom change since the
+first DEM window (RMS over the DEM output times, as a fraction of the DEM layer height;
+`ycom_change_error`), with the model run exactly as in the pipeline (DEM initial profile and
+amount of material). The report's metric is the absolute ycom error, which also holds the
+start geometry. The
 stress anisotropy a, where the rheology fit exists, is frozen at its DEM-measured value
 first. Search: Nelder-Mead in (ln c[, k]) from the defaults. c and k are nearly degenerate
 on LNB training scenes (both scale the segregation speed: a fit of both to data made with
@@ -48,9 +50,20 @@ def ycom_objective(params, cases, workdir):
         record = run_scene(scene_path, out, warn=logging.warning)
         if record["status"] == "failed":
             return math.inf
-        found = compare.errors(pd.read_csv(out / "profiles.csv"), pd.read_csv(out / "timeseries.csv"),
-                               case["dem_profiles"], case["dem_series"], case["height"])
-        total += found["ycom_L"][0] ** 2 + found["ycom_S"][0] ** 2
+        total += ycom_change_error(pd.read_csv(out / "timeseries.csv"), case["dem_series"],
+                                   compare.layer_height(case["dem_profiles"]))
+    return total
+
+
+def ycom_change_error(model_series, dem_series, height):
+    """Sum over species of the mean squared error of the ycom *change* since the first DEM
+    window, over h^2. c sets the segregation rate; the geometry at the start (base offset,
+    the fitted initial profile) is not c's to fix, and a constant ycom offset of a few
+    hundredths of a diameter biased c by 15 % in a test when absolute ycom was fitted."""
+    total = 0.0
+    for species in ("ycom_L", "ycom_S"):
+        m, d = compare.series_on_dem_times(model_series, dem_series, species)
+        total += float(np.mean(((m - m[0]) - (d - d[0])) ** 2)) / height**2
     return total
 
 
@@ -71,10 +84,8 @@ def main(training, fixed, out_yaml, out_trace, names=("c",), max_evaluations=60)
             folder.mkdir()
             raw = continuum_scene.prepare(case["scene"], folder / "initial_fit.csv", case["dem_profiles"],
                                           case["dem_run"], fixed)
-            dem_profiles = pd.read_csv(case["dem_profiles"])
-            cases.append(dict(name=case["name"], raw=raw, dem_profiles=dem_profiles,
-                              dem_series=pd.read_csv(case["dem_timeseries"]),
-                              height=compare.layer_height(dem_profiles)))
+            cases.append(dict(name=case["name"], raw=raw, dem_profiles=pd.read_csv(case["dem_profiles"]),
+                              dem_series=pd.read_csv(case["dem_timeseries"])))
 
         def objective(x):
             params = to_params(x, names)
@@ -93,8 +104,8 @@ def main(training, fixed, out_yaml, out_trace, names=("c",), max_evaluations=60)
         "params": {**fixed, **best},
         "training": [case["name"] for case in training],
         "fitted": list(names), "frozen_from_measurement": sorted(fixed),
-        "objective": "sum over training scenes of ycom_L and ycom_S errors squared (RMS over t / h)",
-        "ycom_rms_error": rms, "evaluations": int(result.nfev), "converged": bool(result.success),
+        "objective": "sum over training scenes and species of the mean squared ycom change error / h^2",
+        "ycom_change_rms_error": rms, "evaluations": int(result.nfev), "converged": bool(result.success),
     }, sort_keys=False))
     pd.DataFrame(trace).to_csv(out_trace, index=False, float_format="%.6g")
 

@@ -7,13 +7,15 @@ centres inside the DEM layer (model interpolated linearly in y):
 - v_x_profile: RMS over (t, y) of v_x,model - v_x,DEM, divided by the largest DEM v_x;
 - ycom_L, ycom_S: RMS over t of ycom,model - ycom,DEM, divided by the DEM layer height h;
 - v_avg: RMS over t of v_avg,model - v_avg,DEM, divided by the largest DEM v_avg.
-dem_noise is the DEM's own scatter in the same units: for each DEM series, the standard
-deviation of differences between successive windows divided by sqrt(2) (this is the noise
-of one window where the signal changes little from one window to the next), RMS-combined
-over bins for profiles. An error not well above dem_noise is not a real difference.
+dem_noise is the DEM's own scatter in the same units: for each DEM series (each bin for
+profiles), the RMS second difference between successive windows divided by sqrt(6), the noise
+of one window for independent windows on a signal whose curvature over three windows is small
+(first differences would count the trend as noise); RMS-combined over bins. An error not well
+above dem_noise is not a real difference.
 Model heights are moved into DEM coordinates by the base offset the model scene was prepared
-with (`base_alignment`; recorded as base_offset). Costs come from Snakemake's benchmark files
-(wall s and CPU s of the run rules).
+with (`base_alignment`; recorded as base_offset). DEM wall and CPU seconds are the run
+record's (cumulative over resumed attempts); the model's, and dem_benchmark_wall_s (the last
+attempt only), are Snakemake's benchmark files.
 """
 import json
 from pathlib import Path
@@ -26,13 +28,13 @@ MODELS = ("continuum", "continuum_oneway")
 QUANTITIES = ("f_L_profile", "v_x_profile", "ycom_L", "ycom_S", "v_avg")
 
 
-def successive_noise(values: np.ndarray) -> float:
-    """Noise of one sample from differences of neighbours in time (axis 0)."""
+def window_noise(values: np.ndarray) -> float:
+    """Noise of one window from second differences in time (axis 0), NaN-aware."""
     values = np.asarray(values, dtype=float)
-    if values.shape[0] < 3:
+    if values.shape[0] < 4:
         return float("nan")
-    diffs = np.diff(values, axis=0) / np.sqrt(2.0)
-    return float(np.sqrt(np.nanmean(diffs**2)))
+    second = (values[2:] - 2.0 * values[1:-1] + values[:-2]) / np.sqrt(6.0)
+    return float(np.sqrt(np.nanmean(second**2))) if np.isfinite(second).any() else float("nan")
 
 
 def base_alignment(dem_profiles: pd.DataFrame) -> dict:
@@ -70,24 +72,28 @@ def model_in_dem_coordinates(frame: pd.DataFrame, offset: float, columns) -> pd.
 
 
 def layer_height(dem_profiles: pd.DataFrame) -> float:
-    """DEM layer height: top of the highest bin with f_L data, averaged over time."""
+    """DEM layer height: top of the highest bin with phi data, averaged over time."""
     tops = dem_profiles.dropna(subset=["phi"]).groupby("t")["y"].max()
     bin_width = np.median(np.diff(np.sort(dem_profiles["y"].unique())))
     return float(tops.mean() + 0.5 * bin_width)
 
 
 def model_on_dem_grid(model: pd.DataFrame, dem: pd.DataFrame, column: str):
-    """Model column interpolated onto the DEM (t, y) points; DEM times without model output drop."""
+    """DEM column as a (time, bin) table and the model interpolated onto the same points.
+
+    Times: the DEM times the model also has. Bins: every DEM bin centre; a bin missing in a
+    window stays NaN, and so does the model outside its own layer (above its surface, below
+    its base), so no point is padded or shifted.
+    """
     model_times = np.sort(model["t"].unique())
-    dem_times = [t for t in np.sort(dem["t"].unique()) if np.isclose(model_times, t, atol=1e-6).any()]
-    rows_model, rows_dem = [], []
-    for t in dem_times:
-        m = model[np.isclose(model["t"], t, atol=1e-6)].sort_values("y")
-        d = dem[np.isclose(dem["t"], t, atol=1e-6)].dropna(subset=[column]).sort_values("y")
-        rows_model.append(np.interp(d["y"], m["y"], m[column], right=np.nan))
-        rows_dem.append(d[column].to_numpy())
-    width = min((len(r) for r in rows_dem), default=0)
-    return (np.array([r[:width] for r in rows_model]), np.array([r[:width] for r in rows_dem]))
+    dem = dem[np.isclose(dem["t"].to_numpy()[:, None], model_times[None, :], atol=1e-6).any(axis=1)]
+    table = dem.pivot_table(index="t", columns="y", values=column, aggfunc="first").sort_index()
+    heights = table.columns.to_numpy(dtype=float)
+    interpolated = np.full(table.shape, np.nan)
+    for row, t in enumerate(table.index):
+        at = model[np.isclose(model["t"], t, atol=1e-6)].sort_values("y")
+        interpolated[row] = np.interp(heights, at["y"], at[column], left=np.nan, right=np.nan)
+    return interpolated, table.to_numpy(dtype=float)
 
 
 def series_on_dem_times(model: pd.DataFrame, dem: pd.DataFrame, column: str):
@@ -105,17 +111,28 @@ def rms(values) -> float:
 
 
 def errors(model_profiles, model_series, dem_profiles, dem_series, height):
-    """Error and DEM noise of each quantity, in the units of the module docstring."""
+    """Error and DEM noise of each quantity, in the units of the module docstring (model
+    heights already in DEM coordinates)."""
     result = {}
     for quantity, column in (("f_L_profile", "f_L"), ("v_x_profile", "v_x")):
         m, d = model_on_dem_grid(model_profiles, dem_profiles, column)
-        scale = np.nanmax(np.abs(d)) if column == "v_x" and d.size else 1.0
-        result[quantity] = (rms((m - d) / scale), successive_noise(d / scale), int(np.isfinite(m - d).sum()))
+        scale = np.nanmax(np.abs(d)) if column == "v_x" and np.isfinite(d).any() else 1.0
+        per_bin = [window_noise(d[:, j] / scale) for j in range(d.shape[1])]
+        noise = float(np.sqrt(np.nanmean(np.square(per_bin)))) if np.isfinite(per_bin).any() else float("nan")
+        result[quantity] = (rms((m - d) / scale), noise, int(np.isfinite(m - d).sum()))
     for quantity, scale in (("ycom_L", height), ("ycom_S", height), ("v_avg", None)):
         m, d = series_on_dem_times(model_series, dem_series, quantity)
         scale = scale if scale is not None else (np.nanmax(np.abs(d)) if d.size else np.nan)
-        result[quantity] = (rms((m - d) / scale), successive_noise(d / scale), int(len(d)))
+        result[quantity] = (rms((m - d) / scale), window_noise(d / scale), int(len(d)))
     return result
+
+
+def scene_errors(model_profiles, model_series, dem_profiles, dem_series, offset):
+    """errors() for model outputs in model heights, moved by the scene's base offset first:
+    the one place the report and the calibration both score the model."""
+    return errors(model_in_dem_coordinates(model_profiles, offset, ["y"]),
+                  model_in_dem_coordinates(model_series, offset, ["ycom_L", "ycom_S"]),
+                  dem_profiles, dem_series, layer_height(dem_profiles))
 
 
 def benchmark_cost(path):
@@ -128,12 +145,13 @@ def benchmark_cost(path):
 def cost_columns(files, model):
     """What the DEM and this model's run cost (model: continuum or continuum_oneway)."""
     record = {}
-    dem_wall, dem_cpu = benchmark_cost(files.get("dem_benchmark"))
+    dem_benchmark_wall, _ = benchmark_cost(files.get("dem_benchmark"))
     model_wall, model_cpu = benchmark_cost(files.get(f"{model}_benchmark"))
     dem_run = json.loads(Path(files["dem_run"]).read_text()) if "dem_run" in files else {}
     model_run = json.loads(Path(files[f"{model}_run"]).read_text()) if f"{model}_run" in files else {}
     record.update(
-        dem_wall_s=dem_wall, dem_cpu_s=dem_cpu,
+        dem_wall_s=dem_run.get("wall_s", np.nan), dem_cpu_s=dem_run.get("cpu_s", np.nan),
+        dem_benchmark_wall_s=dem_benchmark_wall,
         dem_atoms=dem_run.get("n_small", 0) + dem_run.get("n_large", 0) if dem_run else np.nan,
         dem_box="x".join(f"{v:g}" for v in dem_run["box"]) if dem_run.get("box") else "",
         continuum_wall_s=model_wall, continuum_cpu_s=model_cpu,
@@ -156,13 +174,10 @@ def compare(scene: str, files: dict) -> pd.DataFrame:
             continue
         if have_dem:
             dem_profiles = pd.read_csv(files["dem_profiles"])
-            dem_series = pd.read_csv(files["dem_timeseries"])
             height = layer_height(dem_profiles)
             offset = scene_offset(files[f"{model}_scene"])
-            found = errors(model_in_dem_coordinates(pd.read_csv(files[f"{model}_profiles"]), offset, ["y"]),
-                           model_in_dem_coordinates(pd.read_csv(files[f"{model}_timeseries"]), offset,
-                                                    ["ycom_L", "ycom_S"]),
-                           dem_profiles, dem_series, height)
+            found = scene_errors(pd.read_csv(files[f"{model}_profiles"]), pd.read_csv(files[f"{model}_timeseries"]),
+                                 dem_profiles, pd.read_csv(files["dem_timeseries"]), offset)
         else:
             height, offset, found = np.nan, 0.0, {q: (np.nan, np.nan, 0) for q in QUANTITIES}
         costs = cost_columns(files, model)

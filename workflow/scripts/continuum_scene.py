@@ -7,9 +7,11 @@ amount of material as the DEM layer:
   by least squares to the DEM f_L(y) at t = 2 (the paper's choice);
 - layered arrangements (LSLS, LSL, ...): one sigmoid cannot hold several interfaces, so the
   DEM profile at t = 2 itself is used (already averaged over the bin width);
-- the model's base sits at the DEM's displacement height y_b and holds the DEM solid volume
-  above y = 0 (compare.base_alignment; recorded under `dem_alignment` in the scene), so its
-  heights are y_DEM - y_b.
+- the model holds the DEM solid volume above y = 0, and the DEM profile is fitted in the
+  model's own initial heights (`rest_heights`: matched by solid volume), so the model starts
+  with the DEM's large and small volume below every height;
+- for the comparison, the model's base sits at the DEM's displacement height y_b
+  (compare.base_alignment; recorded with the DEM's large fraction under `dem_alignment`).
 Calibrated closure parameters (results/validation/calibration.yaml), where configured, are
 added under `params` unless the scene sets them itself. The profile used is written to
 initial_fit.csv beside the scene, with the DEM data.
@@ -29,6 +31,8 @@ if "snakemake" in globals():  # a Snakemake job, maybe in a conda env without th
     sys.path.insert(0, str(Path(snakemake.scriptdir).resolve()))
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import compare  # noqa: E402
+from continuum.dilatancy import g_of_f  # noqa: E402
+from continuum.parameters import parameters_for  # noqa: E402
 from continuum.scene import load_scene  # noqa: E402
 
 FIT_TIME = 2.0
@@ -56,6 +60,19 @@ def first_window(profiles: pd.DataFrame) -> pd.DataFrame:
     return window
 
 
+def rest_heights(window: pd.DataFrame, params) -> np.ndarray:
+    """DEM bin centres as heights of the model's initial state, matched by solid volume.
+
+    The model starts at rest with phi = g(f_L) phi_max, DEM's first window is flowing and
+    its lowest bins are partly empty (spheres nest in the bumpy base). Each DEM bin's solid
+    volume phi w is given the height phi w / (g(f_L) phi_max) it takes in the model, so the
+    fitted profile puts the same large and small volume below every height as DEM does.
+    """
+    phi, f_large = window["phi"].to_numpy(), window["f_L"].to_numpy()
+    rest = phi * np.gradient(window["y"].to_numpy()) / (g_of_f(f_large, params.a0, params.a1) * params.phi_max)
+    return np.cumsum(rest) - 0.5 * rest
+
+
 def prepare(scene_path, initial_csv, dem_profiles=None, dem_run=None, calibrated=None) -> dict:
     """The continuum scene as a mapping; writes the initial profile used to initial_csv."""
     raw = yaml.safe_load(Path(scene_path).read_text())
@@ -78,7 +95,10 @@ def prepare(scene_path, initial_csv, dem_profiles=None, dem_run=None, calibrated
         return raw
     window = first_window(profiles)
     y_dem, f_dem = window["y"].to_numpy(), window["f_L"].to_numpy()
-    y = y_dem - alignment["base_offset"]  # model heights
+    y = rest_heights(window, parameters_for(scene))
+    widths = np.gradient(y_dem)
+    raw["dem_alignment"]["f_large_above_base"] = float(
+        np.sum(window["phi"] * f_dem * widths) / np.sum(window["phi"] * widths))
     if scene.initial.kind in ("lnb", "snb", "mixed"):
         params = fit_sigmoid(y, f_dem, float(y.max()))
         raw["initial"] = {"sigmoid": params}

@@ -80,8 +80,8 @@ def profile_figure(profiles, column, times, path, title):
 
 
 def noise_band(values: pd.Series) -> np.ndarray:
-    diffs = np.diff(values.to_numpy()) / np.sqrt(2.0)
-    return np.full(len(values), np.sqrt(np.mean(diffs**2)) if len(diffs) > 1 else 0.0)
+    noise = compare.window_noise(values.to_numpy())
+    return np.full(len(values), noise if np.isfinite(noise) else 0.0)
 
 
 def series_figure(series, columns, path, title, ylabel):
