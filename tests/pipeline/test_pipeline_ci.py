@@ -17,21 +17,46 @@ SCENES = {s["name"]: s for s in (yaml.safe_load(p.read_text()) for p in sorted((
 
 @pytest.fixture(scope="module")
 def results(tmp_path_factory):
+    """The CI config run end to end, on copies of its scenes (so tests may edit them)."""
     work = tmp_path_factory.mktemp("ci-pipeline")
-    run_snakemake("--cores", "2", "--configfile", str(CONFIG), workdir=work, timeout=1500)
+    (work / "scenes").mkdir()
+    for name in SCENES:
+        (work / "scenes" / f"{name}.yaml").write_text((REPO / "workflow/scenes/ci" / f"{name}.yaml").read_text())
+    config = yaml.safe_load(CONFIG.read_text())
+    config["scenes"] = [str(work / "scenes" / "*.yaml")]
+    (work / "config.yaml").write_text(yaml.safe_dump(config))
+    run_snakemake("--cores", "2", "--configfile", str(work / "config.yaml"), workdir=work, timeout=1500)
     return work / "results"
 
 
+def dry_run(results, *args):
+    done = run_snakemake("-n", "--cores", "2", "--configfile", str(results.parent / "config.yaml"), *args,
+                         workdir=results.parent)
+    return done.stdout + done.stderr, {line.split()[1].rstrip(":") for line in done.stdout.splitlines()
+                                       if line.startswith("rule ")}
+
+
 def test_nothing_left_to_do_after_a_run(results):
-    done = run_snakemake("-n", "--cores", "2", "--configfile", str(CONFIG), workdir=results.parent)
-    assert "Nothing to be done" in done.stdout + done.stderr
+    assert "Nothing to be done" in dry_run(results)[0]
 
 
 def test_changing_a_figure_setting_reruns_only_figures(results):
-    done = run_snakemake("-n", "--cores", "2", "--configfile", str(CONFIG), "--config", "figure_times=3",
-                         workdir=results.parent)
-    planned = set(line.split()[1].rstrip(":") for line in done.stdout.splitlines() if line.startswith("rule "))
+    _, planned = dry_run(results, "--config", "figure_times=3")
     assert planned and planned <= {"figures", "html_report", "all"}, planned
+
+
+def test_editing_a_model_key_never_reruns_dem(results):
+    scene = results.parent / "scenes" / "ci-r1.5-lnb.yaml"
+    original = scene.read_text()
+    try:
+        scene.write_text(original.replace("continuum: {cells: 40}", "continuum: {cells: 44}"))
+        _, planned = dry_run(results)
+        assert "continuum_run" in planned and not {"dem_generate", "dem_run", "dem_bin"} & planned, planned
+        scene.write_text(original.replace("angle_deg: 25", "angle_deg: 26"))
+        _, planned = dry_run(results)
+        assert {"dem_generate", "dem_run"} <= planned, planned  # a DEM key does rerun DEM
+    finally:
+        scene.write_text(original)
 
 
 @pytest.mark.parametrize("name", SCENES)
@@ -93,18 +118,19 @@ def test_metrics_and_report(results):
 
 def test_archived_dem_is_read_not_rerun(results, tmp_path):
     archive = tmp_path / "archive"
-    run_snakemake("archive", "--cores", "1", "--configfile", str(CONFIG), "--config", f"dem_archive={archive}",
+    config = results.parent / "config.yaml"
+    run_snakemake("archive", "--cores", "1", "--configfile", str(config), "--config", f"dem_archive={archive}",
                   workdir=results.parent)
     dem_scenes = [n for n, s in SCENES.items() if "dem" in s]
     for name in dem_scenes:
         assert (archive / name / "profiles.csv").read_text() == (results / name / "dem/profiles.csv").read_text()
     fresh = tmp_path / "fresh"
-    done = run_snakemake("-n", "--cores", "2", "--configfile", str(CONFIG), "--config", f"dem_archive={archive}",
+    done = run_snakemake("-n", "--cores", "2", "--configfile", str(config), "--config", f"dem_archive={archive}",
                          workdir=fresh)
     assert "rule dem_run" not in done.stdout and "rule compare" in done.stdout
     # An archived run of an older scene definition is not used: that scene's DEM reruns.
     stale = archive / dem_scenes[0] / "scene.yaml"
     stale.write_text(stale.read_text().replace("angle_deg: 25", "angle_deg: 26"))
-    done = run_snakemake("-n", "--cores", "2", "--configfile", str(CONFIG), "--config", f"dem_archive={archive}",
+    done = run_snakemake("-n", "--cores", "2", "--configfile", str(config), "--config", f"dem_archive={archive}",
                          workdir=fresh)
     assert done.stdout.count("rule dem_run") == 1 and dem_scenes[0] in done.stdout

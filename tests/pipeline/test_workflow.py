@@ -92,3 +92,9 @@ def test_duplicate_scene_names_are_refused(tmp_path):
     done = run_snakemake("-n", "--configfile", str(write_config(tmp_path, [first, second])),
                          workdir=tmp_path / "work", check=False)
     assert done.returncode != 0 and "twin" in done.stdout + done.stderr
+
+
+def test_default_target_plans_from_any_folder(tmp_path):
+    """`snakemake -s .../Snakefile` from elsewhere, no --configfile: the embedded default set."""
+    jobs = planned_jobs(run_snakemake("-n", "--cores", "2", workdir=tmp_path).stdout)
+    assert jobs["html_report"] == 1 and jobs["dem_run"] == 2 and jobs["continuum_run"] == 4

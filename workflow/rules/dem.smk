@@ -1,28 +1,33 @@
 # DEM stage: generate the LAMMPS input, run it (resumable), bin its raw output into the contract CSVs.
 
 
+# The DEM rules take the scene's DEM definition as a parameter, not the scene file as an
+# input: editing a model-only key (continuum, params) must not rerun hours of DEM, while a
+# changed DEM key reruns it through Snakemake's params trigger.
+
+
 rule dem_generate:
-    input:
-        scene=scene_file,
     output:
         f"{RESULTS}/{{scene}}/dem/in.chute",
     params:
+        scene=scene_file,
+        definition=lambda wildcards: SCENES[wildcards.scene]["dem_definition"],
         out=lambda wildcards: f"{scene_dir(wildcards)}/dem",
     log:
         f"{RESULTS}/{{scene}}/logs/dem_generate.log",
     conda:
         "../../envs/dem.yaml"
     shell:
-        "python -m lammps_inputs generate {input.scene} --out {params.out} > {log} 2>&1"
+        "python -m lammps_inputs generate {params.scene} --out {params.out} > {log} 2>&1"
 
 
 rule dem_run:
     input:
-        scene=scene_file,
         lammps_input=rules.dem_generate.output[0],
     output:
         f"{RESULTS}/{{scene}}/dem/run.json",
     params:
+        scene=scene_file,
         out=lambda wildcards: f"{scene_dir(wildcards)}/dem",
     log:
         f"{RESULTS}/{{scene}}/logs/dem_run.log",
@@ -38,7 +43,7 @@ rule dem_run:
         "../../envs/dem.yaml"
     shell:
         # Restart files stay in the output folder, so a killed run resumes when rerun.
-        "python -m lammps_inputs run {input.scene} --out {params.out} --raw-only"
+        "python -m lammps_inputs run {params.scene} --out {params.out} --raw-only"
         " --threads {resources.cpus_per_task} --mpi {resources.tasks} > {log} 2>&1"
 
 

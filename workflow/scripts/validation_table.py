@@ -3,8 +3,9 @@ its role, the model's errors against DEM, the DEM noise beside them, and both co
 
 Roles: `training` (the closures c, k were fitted on it), `held_back` (a mixture scene never
 used in any fit: the honest test), `check` (monodisperse: no segregation to predict).
-ycom_error is the mean of the two species' ycom errors (RMS over t / layer height); the goal
-for held-back scenes with r <= 2 is ycom_error <= 0.03 (issue 5); larger r is reported as is.
+ycom_error is the larger of the two species' ycom errors (RMS over t / layer height), so
+neither species can hide behind the other; the goal for held-back scenes with r <= 2 is
+ycom_error <= 0.03 (issue 5); larger r is reported as is.
 """
 import numpy as np
 import pandas as pd
@@ -21,17 +22,17 @@ def validation_table(metrics: pd.DataFrame, roles: dict, size_ratios: dict) -> p
             return float(hit.iloc[0]) if len(hit) else np.nan
 
         two_way = group[group["model"] == "continuum"].iloc[0]
-        ycom = np.nanmean([value("continuum", "ycom_L"), value("continuum", "ycom_S")])
+        ycom = np.nanmax([value("continuum", "ycom_L"), value("continuum", "ycom_S")])
         role = roles[scene]
         rows.append(dict(
             scene=scene, role=role, size_ratio=size_ratios[scene],
             ycom_error=ycom, ycom_L_error=value("continuum", "ycom_L"), ycom_S_error=value("continuum", "ycom_S"),
-            ycom_dem_noise=np.nanmean([value("continuum", "ycom_L", "dem_noise"),
+            ycom_dem_noise=np.nanmax([value("continuum", "ycom_L", "dem_noise"),
                                        value("continuum", "ycom_S", "dem_noise")]),
             f_L_profile_error=value("continuum", "f_L_profile"),
             f_L_dem_noise=value("continuum", "f_L_profile", "dem_noise"),
             v_x_profile_error=value("continuum", "v_x_profile"),
-            oneway_ycom_error=np.nanmean([value("continuum_oneway", "ycom_L"), value("continuum_oneway", "ycom_S")]),
+            oneway_ycom_error=np.nanmax([value("continuum_oneway", "ycom_L"), value("continuum_oneway", "ycom_S")]),
             oneway_f_L_profile_error=value("continuum_oneway", "f_L_profile"),
             goal=("ycom_error <= 0.03" if role == "held_back" and size_ratios[scene] <= 2 else ""),
             goal_met=(bool(ycom <= GOAL_YCOM) if role == "held_back" and size_ratios[scene] <= 2 else None),
