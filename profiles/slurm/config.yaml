@@ -13,6 +13,3 @@ default-resources:
   slurm_partition: "YOUR_PARTITION"
   mem_mb: 1000
   runtime: 30
-set-resources:
-  dem_run:
-    slurm_extra: "'--exclusive'"
