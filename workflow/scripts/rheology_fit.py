@@ -8,6 +8,8 @@ free surface, where the local rheology is known to fail). Across all layers:
 - the stress anisotropy a follows from P = (1 - a tan theta) sigma_yy, with the overburden
   sigma_yy(y) = rho_p cos(theta) * integral_y^h phi dy computed from the DEM phi profile
   (momentum balance of a steady layer), so a = (1 - <P / sigma_yy>) / tan(theta) per layer;
+  its error adds, to the scatter across layers, the overburden's own error as bounded by the
+  shear-stress balance below (SPEC asks for P / sigma_zz binned directly: not binned yet);
 - the shear stress is checked against its own balance, tau = rho_p sin(theta) integral_y^h phi dy
   (`tau_balance_ratio`, 1 for a correct stress measurement).
 Published values (SPEC, the paper's table SM1 from Tripathi & Khakhar 2011) sit beside each fit.
@@ -37,9 +39,13 @@ def jfp(inertial, mu_s, mu_m, i0):
 
 
 def steady_profile(profiles: pd.DataFrame) -> pd.DataFrame:
-    """Time average over the second half of the run, per bin."""
+    """Time average over the second half of the run, per bin; only bins present in at least
+    90 % of those windows (the free surface moves: a bin seen in a few windows is no average)."""
     late = profiles[profiles["t"] >= 0.5 * profiles["t"].max()]
-    return late.groupby("y", as_index=False)[["phi", "P", "tau", "I", "v_x"]].mean().sort_values("y")
+    windows = late["t"].nunique()
+    grouped = late.groupby("y")
+    kept = grouped[["phi", "P", "tau", "I", "v_x"]].mean()[grouped["t"].nunique() >= 0.9 * windows]
+    return kept.reset_index().sort_values("y")
 
 
 def overburden(y: np.ndarray, phi: np.ndarray, bin_width: float) -> np.ndarray:
@@ -70,10 +76,14 @@ def fit(points: pd.DataFrame):
     (slope, intercept), cov = np.polyfit(points["I"], points["phi"], 1, cov=True)
     errors = np.sqrt(np.diag(cov))
     rows.update(phi_max=(intercept, errors[1]), beta=(-slope, errors[0]))
-    per_angle = points.groupby("angle_deg")["P_over_sigma_yy"].mean()
-    a_values = (1.0 - per_angle) / np.tan(np.radians(per_angle.index.to_numpy()))
-    rows["a"] = (float(a_values.mean()), float(a_values.std(ddof=1) / math.sqrt(len(a_values)))
-                 if len(a_values) > 1 else float("nan"))
+    per_angle = points.groupby("angle_deg")[["P_over_sigma_yy", "tau_balance_ratio"]].mean()
+    tan = np.tan(np.radians(per_angle.index.to_numpy()))
+    a_values = (1.0 - per_angle["P_over_sigma_yy"]) / tan
+    statistical = float(a_values.std(ddof=1) / math.sqrt(len(a_values))) if len(a_values) > 1 else float("nan")
+    # sigma_yy comes from the phi profile: its error is bounded by how far the shear stress
+    # misses its own balance (the same overburden with sin theta), and moves a by P/sigma/tan.
+    systematic = float(np.mean(per_angle["P_over_sigma_yy"] * np.abs(per_angle["tau_balance_ratio"] - 1) / tan))
+    rows["a"] = (float(a_values.mean()), math.hypot(statistical, systematic))
     return rows
 
 
