@@ -134,3 +134,21 @@ def test_archived_dem_is_read_not_rerun(results, tmp_path):
     done = run_snakemake("-n", "--cores", "2", "--configfile", str(config), "--config", f"dem_archive={archive}",
                          workdir=fresh)
     assert done.stdout.count("rule dem_run") == 1 and dem_scenes[0] in done.stdout
+
+
+def test_archive_only_reports_what_the_archive_holds(results, tmp_path):
+    archive = tmp_path / "archive"
+    config = results.parent / "config.yaml"
+    dem_scenes = sorted(n for n, s in SCENES.items() if "dem" in s)
+    run_snakemake("archive", "--cores", "1", "--configfile", str(config), "--config", f"dem_archive={archive}",
+                  workdir=results.parent)
+    for name in dem_scenes[1:]:
+        for path in (archive / name).iterdir():
+            path.unlink()
+    done = run_snakemake("-n", "--cores", "2", "--configfile", str(config), "--config", f"dem_archive={archive}",
+                         "dem_archive_only=True", workdir=tmp_path / "fresh")
+    output = done.stdout + done.stderr
+    assert "rule dem_run" not in output and f"leaving out {len(dem_scenes) - 1} scene(s)" in output
+    planned = {line.split("wildcards: scene=")[1].split(",")[0] for line in done.stdout.splitlines()
+               if "wildcards: scene=" in line}
+    assert dem_scenes[0] in planned and not set(dem_scenes[1:]) & planned

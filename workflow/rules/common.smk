@@ -62,6 +62,32 @@ def _load_scenes(patterns):
 
 
 SCENES = _load_scenes(config["scenes"])
+ARCHIVE = str(REPO / config["dem_archive"]) if config.get("dem_archive") else None
+
+
+def _archived(name):
+    """A complete DEM run of exactly this scene, committed under the archive folder."""
+    if not ARCHIVE or not SCENES[name]["dem"]:
+        return False
+    folder = Path(ARCHIVE) / name
+    try:
+        same = yaml.safe_load((folder / "scene.yaml").read_text()) == SCENES[name]["dem_definition"]
+        complete = json.loads((folder / "run.json").read_text()).get("status") == "complete"
+    except (OSError, ValueError):
+        return False
+    if not same:
+        print(f"chute-seg: archived DEM of {name!r} is of an older scene definition; DEM will rerun",
+              file=sys.stderr)
+    return same and complete
+
+
+if config["dem_archive_only"]:
+    # Report what the archive holds: DEM scenes without an archived run are left out, loudly.
+    unarchived = [name for name, s in SCENES.items() if s["dem"] and not _archived(name)]
+    if unarchived:
+        print(f"chute-seg: dem_archive_only: leaving out {len(unarchived)} scene(s) without an archived "
+              f"DEM run: {', '.join(unarchived)}", file=sys.stderr)
+    SCENES = {name: s for name, s in SCENES.items() if name not in unarchived}
 DEM_SCENES = [name for name, s in SCENES.items() if s["dem"]]
 CONTINUUM_SCENES = [name for name, s in SCENES.items() if s["continuum"]]
 # One-way coupling (velocity from DEM) only where there is DEM and a segregation equation.
@@ -70,7 +96,7 @@ ONE_WAY_SCENES = [
     for name in CONTINUUM_SCENES
     if config["one_way"] and SCENES[name]["dem"] and not SCENES[name]["monodisperse"]
 ]
-RHEOLOGY_SCENES = sorted(_load_scenes(config["rheology"])) if config["rheology"] else []
+RHEOLOGY_SCENES = sorted(set(_load_scenes(config["rheology"])) & set(SCENES)) if config["rheology"] else []
 if set(RHEOLOGY_SCENES) - set(DEM_SCENES):
     raise WorkflowError(
         f"config 'rheology': scenes {sorted(set(RHEOLOGY_SCENES) - set(DEM_SCENES))} must also be "
@@ -101,25 +127,6 @@ def calibration_inputs(wildcards):
     if RHEOLOGY_SCENES and CALIBRATION.get("measured_a", True):
         files["rheology"] = f"{RESULTS}/validation/rheology_fit.csv"
     return files
-
-
-ARCHIVE = str(REPO / config["dem_archive"]) if config.get("dem_archive") else None
-
-
-def _archived(name):
-    """A complete DEM run of exactly this scene, committed under the archive folder."""
-    if not ARCHIVE or not SCENES[name]["dem"]:
-        return False
-    folder = Path(ARCHIVE) / name
-    try:
-        same = yaml.safe_load((folder / "scene.yaml").read_text()) == SCENES[name]["dem_definition"]
-        complete = json.loads((folder / "run.json").read_text()).get("status") == "complete"
-    except (OSError, ValueError):
-        return False
-    if not same:
-        print(f"chute-seg: archived DEM of {name!r} is of an older scene definition; DEM will rerun",
-              file=sys.stderr)
-    return same and complete
 
 
 ARCHIVED = [name for name in DEM_SCENES if _archived(name)]

@@ -41,6 +41,10 @@ properties:
       `snakemake archive` adds the runs of this config that are not archived yet.
     type: [string, "null"]
     default: null
+  dem_archive_only:
+    description: leave out DEM scenes that have no archived run (report the archive without running DEM)
+    type: boolean
+    default: false
   results:
     description: folder that receives every output (SPEC layout below it)
     type: string
