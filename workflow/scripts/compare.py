@@ -11,7 +11,9 @@ dem_noise is the DEM's own scatter in the same units: for each DEM series (each 
 profiles), the RMS second difference between successive windows divided by sqrt(6), the noise
 of one window for independent windows on a signal whose curvature over three windows is small
 (first differences would count the trend as noise); RMS-combined over bins. An error not well
-above dem_noise is not a real difference.
+above dem_noise is not a real difference. It is a lower bound where the particle arrangement
+outlives a window (large spheres in a bin for many windows correlate successive windows): a
+second seed or a wider box measures the full sampling noise.
 Model heights are moved into DEM coordinates by the base offset the model scene was prepared
 with (`base_alignment`; recorded as base_offset). DEM wall and CPU seconds are the run
 record's (cumulative over resumed attempts); the model's, and dem_benchmark_wall_s (the last
