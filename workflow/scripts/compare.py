@@ -16,8 +16,8 @@ outlives a window (large spheres in a bin for many windows correlate successive 
 second seed or a wider box measures the full sampling noise.
 Model heights are moved into DEM coordinates by the base offset the model scene was prepared
 with (`base_alignment`; recorded as base_offset). DEM wall and CPU seconds are the run
-record's (cumulative over resumed attempts); the model's, and dem_benchmark_wall_s (the last
-attempt only), are Snakemake's benchmark files.
+record's, at least LAMMPS's own loop time (times ranks and threads for CPU); the model's, and
+dem_benchmark_wall_s (the last attempt only), are Snakemake's benchmark files.
 """
 import json
 from pathlib import Path
@@ -152,7 +152,11 @@ def cost_columns(files, model):
     dem_run = json.loads(Path(files["dem_run"]).read_text()) if "dem_run" in files else {}
     model_run = json.loads(Path(files[f"{model}_run"]).read_text()) if f"{model}_run" in files else {}
     record.update(
-        dem_wall_s=dem_run.get("wall_s", np.nan), dem_cpu_s=dem_run.get("cpu_s", np.nan),
+        # LAMMPS's own loop time is a floor: a resumed run's record has held only the last
+        # attempt's wall and CPU seconds (seen: 0.5 s for a 1891 s run resumed at its end).
+        dem_wall_s=max(dem_run.get("wall_s", np.nan), dem_run.get("lammps_loop_s", 0.0)),
+        dem_cpu_s=max(dem_run.get("cpu_s", np.nan),
+                      dem_run.get("lammps_loop_s", 0.0) * dem_run.get("mpi", 1) * dem_run.get("threads", 1)),
         dem_benchmark_wall_s=dem_benchmark_wall,
         dem_atoms=dem_run.get("n_small", 0) + dem_run.get("n_large", 0) if dem_run else np.nan,
         dem_box="x".join(f"{v:g}" for v in dem_run["box"]) if dem_run.get("box") else "",
