@@ -62,7 +62,13 @@ def _load_scenes(patterns):
 
 
 SCENES = _load_scenes(config["scenes"])
-ARCHIVE = str(REPO / config["dem_archive"]) if config.get("dem_archive") else None
+def _archive_folder(path):
+    """The archive as targets name it: relative to the working directory when inside it."""
+    folder = (REPO / path).resolve()
+    return str(folder.relative_to(Path.cwd())) if folder.is_relative_to(Path.cwd()) else str(folder)
+
+
+ARCHIVE = _archive_folder(config["dem_archive"]) if config.get("dem_archive") else None
 
 
 def _archived(name):
