@@ -29,7 +29,7 @@ TEMPLATES = Path(__file__).with_name("templates")
 SETUP_FILE = "dem_setup.json"
 INPUT_FILES = ("chute.data", "in.contact", "in.settle", "in.chute")
 RUN_OUTPUTS = ("*.restart", "log.*.lammps", "profiles.chunk", "timeseries.dat", "snapshot.*.dump",
-               "profiles.csv", "timeseries.csv", "run.json")
+               "profiles.csv", "timeseries.csv", "run.json", "costs.json")
 PARTICLE_DENSITY = 6.0 / math.pi  # small sphere mass 1
 NEIGHBOR_SKIN = 0.2
 

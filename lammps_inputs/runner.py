@@ -252,6 +252,25 @@ def read_record(out: Path) -> dict:
     return json.loads(path.read_text()) if path.is_file() else {}
 
 
+COSTS_FILE = "costs.json"
+COST_KEYS = ("wall_s", "cpu_s", "restarts_used")
+
+
+def read_costs(out: Path, record: dict) -> dict:
+    """Costs of earlier attempts: from run.json, else from the costs ledger (Snakemake deletes
+    a job's outputs, run.json among them, before it reruns the job)."""
+    if all(key in record for key in COST_KEYS):
+        return {key: record[key] for key in COST_KEYS}
+    path = out / COSTS_FILE
+    return json.loads(path.read_text()) if path.is_file() else {}
+
+
+def write_record(record: dict, out: Path) -> None:
+    """run.json, and the ledger of its costs beside it."""
+    write_run_json(record, out / "run.json")
+    write_run_json({key: record[key] for key in COST_KEYS if key in record}, out / COSTS_FILE)
+
+
 def provenance(scene: Scene, setup: dict, settings: DemSettings, out: Path, launch: Launch) -> dict:
     species = setup["species"]
     return {
@@ -281,13 +300,14 @@ def run_scene(scene_source, out_dir: str | Path, threads: int = 1, mpi: int = 1,
     if previous.get("status") == "complete" and (raw_only or (out / "profiles.csv").is_file()):
         progress(f"[{scene.name}] already complete in {out}")
         return previous
-    earlier_wall = previous.get("wall_s", 0.0)
-    earlier_cpu = previous.get("cpu_s", 0.0)
+    ledger = read_costs(out, previous)
+    earlier_wall = ledger.get("wall_s", 0.0)
+    earlier_cpu = ledger.get("cpu_s", 0.0)
     started = time.monotonic()
     cpu_before = resource.getrusage(resource.RUSAGE_CHILDREN)
     setup = ensure_generated(scene, out)
     record = provenance(scene, setup, settings, out, launch)
-    record["restarts_used"] = previous.get("restarts_used", 0)
+    record["restarts_used"] = ledger.get("restarts_used", 0)
     for stale in ("profiles.csv", "timeseries.csv"):
         (out / stale).unlink(missing_ok=True)
 
@@ -301,7 +321,7 @@ def run_scene(scene_source, out_dir: str | Path, threads: int = 1, mpi: int = 1,
                 "atom_steps_per_s": atom_steps / loop_s if loop_s > 0 else None}
 
     def checkpoint() -> None:  # costs so far, in case the run is killed outright
-        write_run_json({**record, "status": "running", **costs()}, out / "run.json")
+        write_record({**record, "status": "running", **costs()}, out)
 
     checkpoint()
     try:
@@ -319,10 +339,9 @@ def run_scene(scene_source, out_dir: str | Path, threads: int = 1, mpi: int = 1,
             if not raw_only:
                 write_contract(out, profiles, series)
     except BaseException as err:  # SIGTERM and Ctrl-C too: never left looking complete
-        write_run_json({**record, "status": "failed", "error": str(err) or type(err).__name__, **costs()},
-                       out / "run.json")
+        write_record({**record, "status": "failed", "error": str(err) or type(err).__name__, **costs()}, out)
         raise
     record.update(status="complete", outputs="raw" if raw_only or not settings.diagnostics else "contract",
                   **costs())
-    write_run_json(record, out / "run.json")
+    write_record(record, out)
     return record

@@ -121,10 +121,13 @@ def test_interrupted_run_resumes_to_the_same_binned_files(lnb_run, tmp_path):
     proc.send_signal(signal.SIGTERM)
     proc.wait(timeout=30)
     assert not (out / "profiles.csv").exists()
-    assert json.loads((out / "run.json").read_text())["status"] != "complete"
+    first = json.loads((out / "run.json").read_text())
+    assert first["status"] != "complete"
+    (out / "run.json").unlink()  # as Snakemake removes a job's outputs before rerunning it
 
     record = run_scene(scene_file, out, raw_only=True, progress=quiet)
     assert record["status"] == "complete" and record["restarts_used"] == 1
+    assert record["wall_s"] > first["wall_s"] > 0  # the first attempt's cost is not lost
     assert not (out / "profiles.csv").exists()
     subprocess.run([sys.executable, "-m", "lammps_inputs", "bin", str(out)], check=True)
     for name in ("profiles.csv", "timeseries.csv"):
