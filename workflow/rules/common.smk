@@ -87,9 +87,10 @@ def _archived(name):
     return same and complete
 
 
+ARCHIVED = [name for name in SCENES if _archived(name)]
 if config["dem_archive_only"]:
     # Report what the archive holds: DEM scenes without an archived run are left out, loudly.
-    unarchived = [name for name, s in SCENES.items() if s["dem"] and not _archived(name)]
+    unarchived = [name for name, s in SCENES.items() if s["dem"] and name not in ARCHIVED]
     if unarchived:
         print(f"chute-seg: dem_archive_only: leaving out {len(unarchived)} scene(s) without an archived "
               f"DEM run: {', '.join(unarchived)}", file=sys.stderr)
@@ -135,7 +136,6 @@ def calibration_inputs(wildcards):
     return files
 
 
-ARCHIVED = [name for name in DEM_SCENES if _archived(name)]
 TO_ARCHIVE = [name for name in DEM_SCENES if ARCHIVE and name not in ARCHIVED]
 
 
