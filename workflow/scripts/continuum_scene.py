@@ -73,6 +73,12 @@ def rest_heights(window: pd.DataFrame, params) -> np.ndarray:
     return np.cumsum(rest) - 0.5 * rest
 
 
+def no_initial_fit(raw: dict, initial_csv) -> dict:
+    """The scene unchanged, with an empty initial_fit.csv (the rule's output still exists)."""
+    pd.DataFrame({"y": [], "f_L_dem": [], "f_L": []}).to_csv(initial_csv, index=False)
+    return raw
+
+
 def prepare(scene_path, initial_csv, dem_profiles=None, dem_run=None, calibrated=None) -> dict:
     """The continuum scene as a mapping; writes the initial profile used to initial_csv."""
     raw = yaml.safe_load(Path(scene_path).read_text())
@@ -81,9 +87,8 @@ def prepare(scene_path, initial_csv, dem_profiles=None, dem_run=None, calibrated
     if calibrated:
         raw["params"] = {**calibrated, **(raw.get("params") or {})}
     if dem_profiles is None:
-        pd.DataFrame({"y": [], "f_L_dem": [], "f_L": []}).to_csv(initial_csv, index=False)
         logging.info("continuum-only scene: run as given")
-        return raw
+        return no_initial_fit(raw, initial_csv)
     profiles = pd.read_csv(dem_profiles)
     alignment = compare.base_alignment(profiles)
     alignment["solid_volume_total"] = float(json.loads(Path(dem_run).read_text())["solid_volume_per_area"])
@@ -91,8 +96,7 @@ def prepare(scene_path, initial_csv, dem_profiles=None, dem_run=None, calibrated
     raw["continuum"]["solid_volume_per_area"] = alignment["solid_volume_above_base"]
     logging.info("alignment with DEM: %s", alignment)
     if scene.monodisperse:  # nothing to fit: one species
-        pd.DataFrame({"y": [], "f_L_dem": [], "f_L": []}).to_csv(initial_csv, index=False)
-        return raw
+        return no_initial_fit(raw, initial_csv)
     window = first_window(profiles)
     y_dem, f_dem = window["y"].to_numpy(), window["f_L"].to_numpy()
     y = rest_heights(window, parameters_for(scene))
