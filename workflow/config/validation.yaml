@@ -3,6 +3,7 @@
 scenes:
   - workflow/scenes/validation/rheology/*.yaml
   - workflow/scenes/paper/reduced/*.yaml
+  - workflow/scenes/validation/replica/*.yaml
 rheology:
   - workflow/scenes/validation/rheology/*.yaml
 results: results
