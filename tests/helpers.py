@@ -1,10 +1,20 @@
-"""Shared test helpers: the repository root and a runner for Snakemake in a scratch folder."""
+"""Shared test helpers: the repository root, workflow scripts as modules, and a runner for
+Snakemake in a scratch folder."""
+import importlib.util
 import os
 import subprocess
 import sys
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
+
+
+def workflow_script(name: str):
+    """A workflow script (workflow/scripts/NAME.py) imported as a module, for its functions."""
+    spec = importlib.util.spec_from_file_location(name, REPO / "workflow/scripts" / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
 
 
 def run_snakemake(*args, workdir: Path | None = None, check=True, timeout=900):

@@ -1,22 +1,12 @@
 """The comparison's norms, noise estimate and initial-profile fit, on data with known answers."""
-import importlib.util
-
 import numpy as np
 import pandas as pd
 import pytest
 
-from tests.helpers import REPO
+from tests.helpers import workflow_script
 
-
-def script(name):
-    spec = importlib.util.spec_from_file_location(name, REPO / "workflow/scripts" / f"{name}.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
-compare = script("compare")
-continuum_scene = script("continuum_scene")
+compare = workflow_script("compare")
+continuum_scene = workflow_script("continuum_scene")
 
 
 def profiles(source, times, y, f_of, v_of):

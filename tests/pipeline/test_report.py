@@ -1,5 +1,6 @@
 """The HTML report holds every figure with its caption, the metrics and, where the config made
-them, the rheology check and the validation table with the training scenes named."""
+them, the rheology and solids-fraction checks, the validation table with the training scenes
+named, and the seed-to-seed DEM noise."""
 import importlib.util
 
 import matplotlib
@@ -35,11 +36,13 @@ def test_report_sections(tmp_path):
     calibration.write_text(yaml.safe_dump({"params": {"c": 1.7, "a": 0.05}, "fitted": ["c"], "training": ["s1"],
                                            "frozen_from_measurement": ["a"]}))
     validation = {"rheology_figure": png(tmp_path / "rheology.png"), "rheology_table": str(runtime),
-                  "calibration": str(calibration), "validation_table": str(metrics)}
+                  "calibration": str(calibration), "validation_table": str(metrics), "dem_noise": str(runtime),
+                  "solids_fraction_figure": png(tmp_path / "sfc.png"), "solids_fraction_table": str(runtime)}
     out = tmp_path / "report.html"
     html_report.main(metrics, runtime, png(tmp_path / "evr.png"), figures, REPO / "workflow/report", out, validation)
     text = out.read_text()
-    assert text.count("<img") == 2 + 1 + 1  # scene figures, error vs runtime, rheology
+    assert text.count("<img") == 2 + 1 + 1 + 1  # scene figures, error vs runtime, rheology, solids fraction
+    assert "Seed-to-seed DEM noise" in text and "g(f_L)" in text
     assert "Scene s1" in text and "0.0123" in text
     assert "Training scenes: s1" in text and "c = 1.7" in text and "frozen from DEM measurement: a" in text
     assert "centre-of-mass height" in text.lower()  # the ycom caption is there

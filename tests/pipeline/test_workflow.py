@@ -98,3 +98,32 @@ def test_default_target_plans_from_any_folder(tmp_path):
     """`snakemake -s .../Snakefile` from elsewhere, no --configfile: the embedded default set."""
     jobs = planned_jobs(run_snakemake("-n", "--cores", "2", workdir=tmp_path).stdout)
     assert jobs["html_report"] == 1 and jobs["dem_run"] == 2 and jobs["continuum_run"] == 4
+
+
+def replica_config(tmp_path, replicas, replica_changes=None, **extra):
+    """Scenes base and base-seed2 (another DEM seed, then replica_changes) and a config naming replicas."""
+    changes = {"dem": {"box": [5, 5], "seed": 2}, **(replica_changes or {})}
+    scenes = [scene_file(tmp_path, "base"), scene_file(tmp_path, "base-seed2", **changes)]
+    return write_config(tmp_path, scenes, replicas=replicas, **extra)
+
+
+def test_replica_pair_plans_the_seed_noise(tmp_path):
+    config = replica_config(tmp_path, {"base-seed2": "base"})
+    jobs = planned_jobs(run_snakemake("-n", "--cores", "2", "--configfile", str(config),
+                                      workdir=tmp_path / "work").stdout)
+    assert jobs["dem_noise"] == 1 and jobs["dem_run"] == 2
+
+
+@pytest.mark.parametrize("replicas, changes, extra, words", [
+    ({"ghost": "base"}, {}, {}, ["replicas", "ghost", "must be a scene"]),
+    ({"base-seed2": "nowhere"}, {}, {}, ["replicas", "nowhere", "must be a scene"]),
+    ({"base-seed2": "base"}, {"angle_deg": 24}, {}, ["replicas", "another DEM seed", "angle_deg"]),
+    ({"base-seed2": "base"}, {"dem": {"box": [5, 5]}}, {}, ["replicas", "base-seed2", "dem.seed"]),
+    ({"base-seed2": "base"}, {}, {"calibration": {"training": ["base-seed2"]}},
+     ["calibration.training", "base-seed2", "replica"]),
+])
+def test_invalid_replica_stops_before_any_job(tmp_path, replicas, changes, extra, words):
+    config = replica_config(tmp_path, replicas, changes, **extra)
+    done = run_snakemake("-n", "--configfile", str(config), workdir=tmp_path / "work", check=False)
+    message = done.stdout + done.stderr
+    assert done.returncode != 0 and all(word in message for word in words), message[-2000:]

@@ -62,6 +62,39 @@ def _load_scenes(patterns):
 
 
 SCENES = _load_scenes(config["scenes"])
+
+
+def _without_seed(definition):
+    """A scene's DEM definition but for its seed: what a replica shares with its reference."""
+    return {**definition, "dem": {k: v for k, v in definition["dem"].items() if k != "seed"}}
+
+
+def _replicas(replicas, scenes):
+    """Config 'replicas' (replica -> reference), checked against every scene of the config
+    (before dem_archive_only leaves any out): both DEM scenes, the same definition but for
+    another DEM seed, no replica of a replica."""
+    for replica, reference in replicas.items():
+        for role, name in (("replica", replica), ("reference", reference)):
+            if name not in scenes or not scenes[name]["dem"]:
+                raise WorkflowError(f"config 'replicas': {role} {name!r} must be a scene of this config with "
+                                    f"a 'dem' section (scenes: {', '.join(sorted(scenes))})")
+        if reference in replicas or replica == reference:
+            raise WorkflowError(f"config 'replicas': reference {reference!r} of {replica!r} must be a scene "
+                                "that is not itself a replica")
+        unseeded = [_without_seed(scenes[name]["dem_definition"]) for name in (replica, reference)]
+        differ = sorted(k for k in unseeded[0] if unseeded[0][k] != unseeded[1][k])
+        if differ:
+            raise WorkflowError(f"config 'replicas': {replica!r} must be {reference!r} with another DEM seed "
+                                f"only; it differs in {', '.join(differ)}")
+        if scenes[replica]["dem_definition"] == scenes[reference]["dem_definition"]:
+            raise WorkflowError(f"config 'replicas': {replica!r} has the dem.seed of {reference!r}; the same seed "
+                                "repeats the run exactly and measures no noise")
+    return dict(replicas)
+
+
+REPLICAS = _replicas(config["replicas"], SCENES)
+
+
 def _archive_folder(path):
     """The archive as targets name it: relative to the working directory when inside it."""
     folder = (REPO / path).resolve()
@@ -118,7 +151,17 @@ for name in TRAINING_SCENES:
         )
 
 
+if set(TRAINING_SCENES) & set(REPLICAS):
+    raise WorkflowError(f"config 'calibration.training': {sorted(set(TRAINING_SCENES) & set(REPLICAS))} are "
+                        "replicas (config 'replicas'): a replica measures DEM noise and is never fitted on")
+
+
 def scene_role(name):
+    """replica: another DEM seed of a reference scene (measures the DEM noise, never fitted
+    on, never counted towards the goal); check: monodisperse; training: the closures were
+    fitted on it; held_back: a mixture never used in any fit."""
+    if name in REPLICAS:
+        return "replica"
     if SCENES[name]["monodisperse"]:
         return "check"
     return "training" if name in TRAINING_SCENES else "held_back"
@@ -218,6 +261,35 @@ def final_outputs():
     return per_scene + spanning + list(validation_outputs().values())
 
 
+# Replica pairs whose two DEM runs are both in this run (dem_archive_only may leave one out).
+SEED_PAIRS = {replica: reference for replica, reference in REPLICAS.items()
+              if replica in DEM_SCENES and reference in DEM_SCENES}
+MIXTURE_DEM_SCENES = [name for name in DEM_SCENES if not SCENES[name]["monodisperse"]]
+
+
+def unmeasured_pairs():
+    """Replica pairs left out of the seed noise, each with its reference and the reason."""
+    return {replica: (reference, f"DEM of {', '.join(n for n in (replica, reference) if n not in DEM_SCENES)} "
+                                 "not in this run (dem_archive_only: no archived run)")
+            for replica, reference in REPLICAS.items() if replica not in SEED_PAIRS}
+
+
+def seed_pair_inputs(wildcards):
+    """Both DEM runs of every measured replica pair, in SEED_PAIRS order."""
+    return {
+        "reference_profiles": [dem_file(ref, "profiles.csv") for ref in SEED_PAIRS.values()],
+        "reference_timeseries": [dem_file(ref, "timeseries.csv") for ref in SEED_PAIRS.values()],
+        "replica_profiles": [dem_file(rep, "profiles.csv") for rep in SEED_PAIRS],
+        "replica_timeseries": [dem_file(rep, "timeseries.csv") for rep in SEED_PAIRS],
+    }
+
+
+def replica_series_input(wildcards):
+    """A reference scene's replica DEM ycom(t), for its ycom figure (none for other scenes)."""
+    return {"replica_timeseries": [dem_file(rep, "timeseries.csv")
+                                   for rep, ref in SEED_PAIRS.items() if ref == wildcards.scene]}
+
+
 def validation_outputs():
     """What the validation stage makes under this config, by name."""
     files = {}
@@ -227,4 +299,9 @@ def validation_outputs():
     if CALIBRATION:
         files["calibration"] = f"{RESULTS}/validation/calibration.yaml"
         files["validation_table"] = f"{RESULTS}/validation/validation_metrics.csv"
+    if REPLICAS:
+        files["dem_noise"] = f"{RESULTS}/validation/dem_noise.csv"
+    if RHEOLOGY_SCENES and MIXTURE_DEM_SCENES:
+        files["solids_fraction_table"] = f"{RESULTS}/validation/solids_fraction_check.csv"
+        files["solids_fraction_figure"] = f"{RESULTS}/validation/solids_fraction_check.png"
     return files

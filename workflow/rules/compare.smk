@@ -18,6 +18,7 @@ rule compare:
 rule figures:
     input:
         unpack(comparison_inputs),
+        unpack(replica_series_input),
     output:
         **{
             name: report(

@@ -50,6 +50,7 @@ rule calibrate:
 rule validation_table:
     input:
         metrics=rules.collect_metrics.output.metrics,
+        dem_noise=[f"{RESULTS}/validation/dem_noise.csv"] if REPLICAS else [],
     output:
         report(
             f"{RESULTS}/validation/validation_metrics.csv",
@@ -65,3 +66,45 @@ rule validation_table:
         "../../envs/continuum.yaml"
     script:
         "../scripts/validation_table.py"
+
+
+rule dem_noise:
+    input:
+        unpack(seed_pair_inputs),
+    output:
+        f"{RESULTS}/validation/dem_noise.csv",
+    params:
+        pairs=SEED_PAIRS,
+        missing=lambda wildcards: unmeasured_pairs(),
+    log:
+        f"{RESULTS}/validation/logs/dem_noise.log",
+    conda:
+        "../../envs/continuum.yaml"
+    script:
+        "../scripts/dem_noise.py"
+
+
+rule solids_fraction_check:
+    input:
+        profiles=[dem_file(name, "profiles.csv") for name in MIXTURE_DEM_SCENES],
+        rheology=f"{RESULTS}/validation/rheology_fit.csv",
+    output:
+        table=f"{RESULTS}/validation/solids_fraction_check.csv",
+        figure=report(
+            f"{RESULTS}/validation/solids_fraction_check.png",
+            caption="../report/solids_fraction_check.rst",
+            category="Validation",
+        ),
+    params:
+        scenes=MIXTURE_DEM_SCENES,
+        size_ratios=[SCENES[name]["size_ratio"] for name in MIXTURE_DEM_SCENES],
+        late_from=0.6,
+        margin_d=4.0,
+        margin_large=2.0,
+        f_L_bins=10,
+    log:
+        f"{RESULTS}/validation/logs/solids_fraction_check.log",
+    conda:
+        "../../envs/continuum.yaml"
+    script:
+        "../scripts/solids_fraction_check.py"

@@ -34,6 +34,15 @@ properties:
       max_evaluations: {type: integer, minimum: 4, default: 60}
     required: [training]
     additionalProperties: false
+  replicas:
+    description: >
+      DEM replicas: scene name -> the scene it repeats with another DEM seed (both among
+      `scenes`, same definition but for dem.seed). Their difference is the seed-to-seed DEM
+      noise (results/validation/dem_noise.csv); a replica is never fitted on nor counted
+      towards the goal.
+    type: object
+    additionalProperties: {type: string}
+    default: {}
   dem_archive:
     description: >
       folder (relative to the repository) of committed DEM runs; a scene whose complete run is

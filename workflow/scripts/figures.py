@@ -84,9 +84,13 @@ def noise_band(values: pd.Series) -> np.ndarray:
     return np.full(len(values), noise if np.isfinite(noise) else 0.0)
 
 
-def series_figure(series, columns, path, title, ylabel):
+def series_figure(series, columns, path, title, ylabel, replicas=()):
+    """DEM symbols with their window-noise band, model lines; replicas (other DEM seeds of the
+    scene, where the config has them) as crosses: their spread is the seed-to-seed noise."""
     fig, ax = plt.subplots(figsize=(5, 3.6))
     for column, colour, name in columns:
+        for replica in replicas:
+            ax.plot(replica["t"], replica[column], "x", ms=3, color=colour, alpha=0.6, label=f"{name} DEM, other seed")
         for source, frame in series.items():
             if source == "dem":
                 ax.plot(frame["t"], frame[column], "o", ms=3, mfc="none", color=colour, label=f"{name} DEM")
@@ -110,8 +114,9 @@ def main(scene, files, outputs, figure_times):
     times = pick_times(profiles, figure_times)
     profile_figure(profiles, "f_L", times, outputs["f_L_profiles"], f"{scene}: large-species fraction")
     profile_figure(profiles, "v_x", times, outputs["v_x_profiles"], f"{scene}: velocity")
+    replicas = [pd.read_csv(path) for path in files.get("replica_timeseries") or []]
     series_figure(series, [("ycom_L", SPECIES_COLOURS["L"], "large"), ("ycom_S", SPECIES_COLOURS["S"], "small")],
-                  outputs["ycom"], f"{scene}: species centre of mass", r"$y_{com}$ / $d$")
+                  outputs["ycom"], f"{scene}: species centre of mass", r"$y_{com}$ / $d$", replicas)
     series_figure(series, [("v_avg", "k", "")], outputs["v_avg"], f"{scene}: depth-averaged velocity",
                   r"$v_{avg}$ / $(gd)^{1/2}$")
     fig, axes = plt.subplots(1, 2, figsize=(8, 4), sharey=True)

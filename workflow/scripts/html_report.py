@@ -23,11 +23,16 @@ def table(path) -> str:
 
 
 def validation_section(files: dict, report_dir: Path) -> list:
-    """Rheology check, calibration and validation table, where this config made them."""
+    """Rheology check, solids-fraction check, calibration, validation table and seed-to-seed
+    DEM noise, where this config made them."""
     parts = []
     if "rheology_figure" in files:
         parts += ["<h2>DEM rheology against the published one</h2>", caption(report_dir, "rheology_fit"),
                   image(files["rheology_figure"]), table(files["rheology_table"])]
+    if "solids_fraction_figure" in files:
+        parts += ["<h2>Solids fraction of the mixture: DEM against g(f_L)</h2>",
+                  caption(report_dir, "solids_fraction_check"), image(files["solids_fraction_figure"]),
+                  table(files["solids_fraction_table"])]
     if "validation_table" in files:
         calibration = yaml.safe_load(Path(files["calibration"]).read_text())
         fitted = ", ".join(f"{name} = {calibration['params'][name]:.4g}" for name in calibration["fitted"])
@@ -37,6 +42,8 @@ def validation_section(files: dict, report_dir: Path) -> list:
                   f"<p>Training scenes: {html.escape(', '.join(calibration['training']))}. Fitted: "
                   f"{html.escape(fitted)}; frozen from DEM measurement: {html.escape(frozen)}.</p>",
                   table(files["validation_table"])]
+    if "dem_noise" in files:
+        parts += ["<h2>Seed-to-seed DEM noise</h2>", caption(report_dir, "dem_noise"), table(files["dem_noise"])]
     return parts
 
 
@@ -63,7 +70,8 @@ def main(metrics_csv, runtime_csv, runtime_png, figures, report_dir, out, valida
 
 
 if __name__ == "__main__":
-    validation_keys = ("rheology_table", "rheology_figure", "calibration", "validation_table")
+    validation_keys = ("rheology_table", "rheology_figure", "calibration", "validation_table", "dem_noise",
+                       "solids_fraction_table", "solids_fraction_figure")
     main(snakemake.input.metrics, snakemake.input.table, snakemake.input.figure, snakemake.input.figures,
          snakemake.params.report_dir, snakemake.output[0],
          {key: snakemake.input[key] for key in validation_keys if key in snakemake.input.keys()})

@@ -1,19 +1,49 @@
 """The validation table (SPEC results/validation/validation_metrics.csv): one row per scene with
 its role, the model's errors against DEM, the DEM noise beside them, and both costs.
 
-Roles: `training` (the closures c, k were fitted on it), `held_back` (a mixture scene never
-used in any fit: the honest test), `check` (monodisperse: no segregation to predict).
+Roles: `training` (the closures c, k were fitted on it), `replica` (another DEM seed of a
+reference scene: it measures the DEM noise; never fitted on, never counted towards the
+goal), `held_back` (a mixture scene never used in any fit: the honest test), `check`
+(monodisperse: no segregation to predict).
 ycom_error is the larger of the two species' ycom errors (RMS over t / layer height), so
 neither species can hide behind the other; the goal for held-back scenes with r <= 2 is
 ycom_error <= 0.03 (issue 5); larger r is reported as is.
+*_dem_noise is one run's window-to-window scatter (a lower bound); *_seed_noise is the
+seed-to-seed noise of one run (dem_noise.csv: RMS difference of two seeds / sqrt(2)) of the
+pair named in seed_noise_from: the scene's own pair where it has one, else the first pair
+measured, applied to the other mixtures as an estimate; empty for checks and where no pair
+was measured.
 """
+import logging
+
 import numpy as np
 import pandas as pd
 
 GOAL_YCOM = 0.03
+SEED_NOISE_COLUMNS = {"ycom_seed_noise": ("ycom_L", "ycom_S"), "f_L_seed_noise": ("f_L_profile",),
+                      "v_x_seed_noise": ("v_x_profile",)}
 
 
-def validation_table(metrics: pd.DataFrame, roles: dict, size_ratios: dict) -> pd.DataFrame:
+def noise_pair(scene: str, noise: pd.DataFrame):
+    """The measured (reference, replica) pair whose seed noise stands beside a scene: its own
+    pair, else the first measured; None where none was measured."""
+    measured = noise.dropna(subset=["dem_noise"])
+    pairs = list(dict.fromkeys(zip(measured["reference"], measured["replica"])))
+    own = [pair for pair in pairs if scene in pair]
+    return (own or pairs or [None])[0]
+
+
+def seed_noise_columns(scene: str, role: str, noise: pd.DataFrame) -> dict:
+    """The seed noise beside one scene's errors (ycom: the larger species), and its pair."""
+    pair = noise_pair(scene, noise) if role != "check" else None
+    if pair is None:
+        return {"seed_noise_from": "", **{column: np.nan for column in SEED_NOISE_COLUMNS}}
+    values = noise[(noise["reference"] == pair[0]) & (noise["replica"] == pair[1])].set_index("quantity")["dem_noise"]
+    return {"seed_noise_from": " / ".join(pair),
+            **{column: float(values.reindex(quantities).max()) for column, quantities in SEED_NOISE_COLUMNS.items()}}
+
+
+def validation_table(metrics: pd.DataFrame, roles: dict, size_ratios: dict, noise: pd.DataFrame) -> pd.DataFrame:
     compared = metrics[metrics["model"].isin(["continuum", "continuum_oneway"]) & metrics["error"].notna()]
     rows = []
     for scene, group in compared.groupby("scene"):
@@ -24,14 +54,18 @@ def validation_table(metrics: pd.DataFrame, roles: dict, size_ratios: dict) -> p
         two_way = group[group["model"] == "continuum"].iloc[0]
         ycom = np.nanmax([value("continuum", "ycom_L"), value("continuum", "ycom_S")])
         role = roles[scene]
+        seed = seed_noise_columns(scene, role, noise)
         rows.append(dict(
             scene=scene, role=role, size_ratio=size_ratios[scene],
             ycom_error=ycom, ycom_L_error=value("continuum", "ycom_L"), ycom_S_error=value("continuum", "ycom_S"),
             ycom_dem_noise=np.nanmax([value("continuum", "ycom_L", "dem_noise"),
                                        value("continuum", "ycom_S", "dem_noise")]),
+            ycom_seed_noise=seed["ycom_seed_noise"],
             f_L_profile_error=value("continuum", "f_L_profile"),
             f_L_dem_noise=value("continuum", "f_L_profile", "dem_noise"),
+            f_L_seed_noise=seed["f_L_seed_noise"],
             v_x_profile_error=value("continuum", "v_x_profile"),
+            v_x_seed_noise=seed["v_x_seed_noise"], seed_noise_from=seed["seed_noise_from"],
             oneway_ycom_error=np.nanmax([value("continuum_oneway", "ycom_L"), value("continuum_oneway", "ycom_S")]),
             oneway_f_L_profile_error=value("continuum_oneway", "f_L_profile"),
             goal=("ycom_error <= 0.03" if role == "held_back" and size_ratios[scene] <= 2 else ""),
@@ -40,12 +74,26 @@ def validation_table(metrics: pd.DataFrame, roles: dict, size_ratios: dict) -> p
             dem_box=two_way["dem_box"], continuum_wall_s=two_way["continuum_wall_s"],
             continuum_cells=two_way["continuum_cells"],
         ))
-    order = {"training": 0, "held_back": 1, "check": 2}
+    order = {"training": 0, "replica": 1, "held_back": 2, "check": 3}
     table = pd.DataFrame(rows)
     return table.sort_values(["role", "scene"], key=lambda c: c.map(order) if c.name == "role" else c)
 
 
+NOISE_COLUMNS = ["reference", "replica", "quantity", "dem_noise", "note"]
+
+
+def read_noise(paths) -> pd.DataFrame:
+    """dem_noise.csv where the config has replicas (empty table otherwise); logs pairs not measured."""
+    noise = pd.read_csv(paths[0]) if paths else pd.DataFrame(columns=NOISE_COLUMNS)
+    for _, row in noise[noise["dem_noise"].isna()].drop_duplicates(["reference", "replica"]).iterrows():
+        logging.warning("no seed noise from %s / %s: %s", row["reference"], row["replica"], row["note"])
+    if noise["dem_noise"].isna().all():
+        logging.warning("seed-noise columns empty: no replica pair measured (config 'replicas')")
+    return noise
+
+
 if __name__ == "__main__":
+    logging.basicConfig(filename=snakemake.log[0], level=logging.INFO)
     table = validation_table(pd.read_csv(snakemake.input.metrics), snakemake.params.roles,
-                             snakemake.params.size_ratios)
+                             snakemake.params.size_ratios, read_noise(snakemake.input.dem_noise))
     table.to_csv(snakemake.output[0], index=False, float_format="%.6g")
