@@ -3,6 +3,10 @@
 profiles.csv    one row per (source, t, y):  source, t, y, f_L, v_x, phi, P, tau, I, gammadot
 timeseries.csv  one row per (source, t):     source, t, ycom_L, ycom_S, v_avg
 
+DEM-only additions, after the contract columns (readers select columns by name):
+profiles.csv    sigma_yy (vertical normal stress, positive in compression, like P)
+diffusion.csv   one row per (y, tau), where the scene sets dem.diffusion_from: y, tau, msd_y, count
+
 A column a source cannot provide is left empty (NaN), never invented. Files are
 written to a temporary name and renamed, so a failed job never leaves a file
 that looks complete.
@@ -18,6 +22,8 @@ import pandas as pd
 
 PROFILE_COLUMNS = ("source", "t", "y", "f_L", "v_x", "phi", "P", "tau", "I", "gammadot")
 TIMESERIES_COLUMNS = ("source", "t", "ycom_L", "ycom_S", "v_avg")
+DEM_PROFILE_COLUMNS = PROFILE_COLUMNS + ("sigma_yy",)
+DIFFUSION_COLUMNS = ("y", "tau", "msd_y", "count")
 SOURCES = ("dem", "continuum")
 
 
@@ -40,14 +46,23 @@ def _replace_atomically(path: Path, write) -> None:
         tmp.unlink(missing_ok=True)
 
 
-def write_profiles(frame: pd.DataFrame, path: str | Path) -> None:
-    frame = _conform(frame, PROFILE_COLUMNS, "profiles")
+def write_profiles(frame: pd.DataFrame, path: str | Path, columns: tuple[str, ...] = PROFILE_COLUMNS) -> None:
+    """profiles.csv with the contract columns (DEM: DEM_PROFILE_COLUMNS, the contract's and its own)."""
+    frame = _conform(frame, columns, "profiles")
     _replace_atomically(Path(path), lambda tmp: frame.to_csv(tmp, index=False, float_format="%.8g"))
 
 
 def write_timeseries(frame: pd.DataFrame, path: str | Path) -> None:
     frame = _conform(frame, TIMESERIES_COLUMNS, "timeseries")
     _replace_atomically(Path(path), lambda tmp: frame.to_csv(tmp, index=False, float_format="%.8g"))
+
+
+def write_diffusion(frame: pd.DataFrame, path: str | Path) -> None:
+    """diffusion.csv (DEM only): vertical mean-square displacement per height bin and lag."""
+    if set(frame.columns) != set(DIFFUSION_COLUMNS):
+        raise ValueError(f"diffusion: columns {sorted(frame.columns)} are not {DIFFUSION_COLUMNS}")
+    _replace_atomically(Path(path), lambda tmp: frame[list(DIFFUSION_COLUMNS)].to_csv(
+        tmp, index=False, float_format="%.8g"))
 
 
 def write_run_json(record: Mapping[str, Any], path: str | Path) -> None:

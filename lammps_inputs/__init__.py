@@ -5,6 +5,7 @@ Python API (the command line `python -m lammps_inputs generate|run|bin` wraps it
     generate(scene, out_dir) -> setup dict      write the LAMMPS inputs
     run_scene(scene_or_path, out_dir, threads=1, mpi=1, raw_only=False) -> run.json record
     write_contract(out_dir)                     raw LAMMPS outputs -> profiles.csv, timeseries.csv
+                                                (and diffusion.csv with dem.diffusion_from)
     bin_outputs(out_dir) -> (profiles, timeseries) DataFrames, nothing written
     load_lammps(*cmdargs) -> lammps.lammps      the Python library interface, MPI preloaded
 """

@@ -1,7 +1,8 @@
-"""Binning: raw LAMMPS window averages -> the data contract (profiles.csv, timeseries.csv).
+"""Binning: raw LAMMPS window averages -> the data contract (profiles.csv, timeseries.csv,
+and diffusion.csv where the scene sets dem.diffusion_from).
 
 LAMMPS sums, per bin of width w by sphere centre and per species, the volume, x
-momentum, stress trace and xz stress of the spheres (window averages). Here each
+momentum, stress trace, zz and xz stress of the spheres (window averages). Here each
 species' sums are spread over the bins its spheres span, in proportion to the slice
 of a sphere of that diameter inside each bin (centres taken uniform within their bin),
 so a large sphere's volume is never dumped into one thin bin. Then, per bin:
@@ -10,6 +11,9 @@ so a large sphere's volume is never dumped into one thin bin. Then, per bin:
     f_L      large solid volume / all solid volume
     v_x      x momentum / mass (mass = rho_p * volume: one density)
     P        -(trace of the summed stress/atom, streaming part removed) / (3 bin volume)
+    sigma_yy -(summed zz stress/atom) / bin volume: the vertical normal stress, positive in
+             compression like P (DEM only). The mean flow has no vertical component, so its
+             streaming part rho V_y^2 is nil and none is removed (as for the trace's y, z parts)
     tau      |sum of stress_xz| / bin volume
     gammadot d v_x / d y (centred differences of the binned profile)
     I        gammadot d_mix / sqrt(P / rho_p), d_mix = f_S * 1 + f_L * r
@@ -18,8 +22,14 @@ y = z - base_reference_z (the mean top of the base spheres). Bins below y = 0 an
 above the free surface are dropped; the free surface is where phi, going up, first
 falls below half its bulk value (bulk: median phi of the bins above half the peak).
 
-Every LAMMPS invocation appends to profiles.chunk and timeseries.dat; a window written
-twice (by an invocation that was killed, then by the resumed one) keeps the later copy.
+Vertical diffusion (diffusion.csv): from the dumped sphere heights y_i(t), every
+DIFFUSION_INTERVAL from dem.diffusion_from on, the mean-square vertical displacement
+msd_y(y, tau) = <(y_i(t0 + tau) - y_i(t0))^2> over spheres and every time origin t0, per
+bin of the sphere's mean height over [t0, t0 + tau] and per lag tau in DIFFUSION_LAGS.
+
+Every LAMMPS invocation appends to profiles.chunk, timeseries.dat and diffusion.dump; a
+window or frame written twice (by an invocation that was killed, then by the resumed one,
+or a frame at the step where one invocation ends and the next begins) keeps the later copy.
 """
 from __future__ import annotations
 
@@ -29,11 +39,15 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from continuum.contract import write_profiles, write_timeseries
+from continuum.contract import DEM_PROFILE_COLUMNS, write_diffusion, write_profiles, write_timeseries
 
 from .generate import PARTICLE_DENSITY, read_setup
+from .settings import DIFFUSION_LAGS
 
 SUBSAMPLES = 16  # centre positions per bin used to average the sphere-slice kernel
+# Height bins of the diffusion table, in d, edges on y = 0: D is measured where a sphere has
+# wandered up to about 1 d (rheology_fit), so finer bins would resolve nothing.
+DIFFUSION_BIN_WIDTH = 1.0
 
 
 class BinningError(RuntimeError):
@@ -118,6 +132,7 @@ def window_profile(values: np.ndarray, setup: dict, spread: dict[str, np.ndarray
     volume = {}
     momentum = np.zeros_like(mass_all)
     trace = np.zeros_like(mass_all)
+    normal_yy = np.zeros_like(mass_all)
     shear = np.zeros_like(mass_all)
     for k in kinds:
         K = spread[k]
@@ -126,11 +141,14 @@ def window_profile(values: np.ndarray, setup: dict, spread: dict[str, np.ndarray
         # stress/atom holds -m v v: add back the streaming part m V_x^2 of each species
         trace += K @ (raw[f"stress_trace_{k}"] + raw[f"momentum_x_{k}"] * streaming_v)
         shear += K @ raw[f"stress_xz_{k}"]
+        # a run generated before sigma_yy was binned has no zz column: left empty, not invented
+        normal_yy += K @ raw.get(f"stress_zz_{k}", np.full_like(mass_all, np.nan))
     solid = sum(volume.values())
     with np.errstate(invalid="ignore", divide="ignore"):
         phi = solid / bin_volume
         v_x = momentum / (PARTICLE_DENSITY * solid)
         pressure = -trace / (3.0 * bin_volume)
+        sigma_yy = -normal_yy / bin_volume
         if "L" in kinds and "S" in kinds:
             f_large = volume["L"] / solid
         else:
@@ -142,7 +160,8 @@ def window_profile(values: np.ndarray, setup: dict, spread: dict[str, np.ndarray
                          setup["species"][kinds[0]]["diameter"])
         inertial = np.abs(gammadot) * d_mix / np.sqrt(pressure / PARTICLE_DENSITY)
     frame = pd.DataFrame({"y": y, "f_L": f_large, "v_x": v_x, "phi": phi, "P": pressure,
-                          "tau": np.abs(shear) / bin_volume, "I": inertial, "gammadot": gammadot})
+                          "tau": np.abs(shear) / bin_volume, "I": inertial, "gammadot": gammadot,
+                          "sigma_yy": sigma_yy})
     keep = (y > 0) & (np.arange(len(phi)) < free_surface_index(phi))
     return frame[keep]
 
@@ -191,15 +210,94 @@ def bin_outputs(out_dir: str | Path) -> tuple[pd.DataFrame, pd.DataFrame]:
     return pd.concat(profiles, ignore_index=True), pd.DataFrame(rows)
 
 
+def read_dump_heights(path: Path) -> dict[int, tuple[np.ndarray, np.ndarray]]:
+    """{timestep: (ids, z)} from a dump custom 'id z' file appended by successive invocations;
+    a frame cut short by a killed invocation is skipped, and a frame written twice keeps the
+    later copy (a resume rewrites every frame after its restart, the cut one included)."""
+    frames = {}
+    for block in path.read_text().split("ITEM: TIMESTEP\n")[1:]:
+        lines = block.splitlines()
+        if len(lines) < 8 or not lines[7].startswith("ITEM: ATOMS"):
+            continue
+        count = int(lines[2])
+        values = " ".join(lines[8:]).split()
+        if len(lines) - 8 == count and len(values) == 2 * count:
+            table = np.array(values, dtype=float).reshape(count, 2)
+            frames[int(lines[0])] = (table[:, 0].astype(int), table[:, 1])
+    return frames
+
+
+def height_series(frames: dict[int, tuple[np.ndarray, np.ndarray]], setup: dict) -> np.ndarray:
+    """y[frame, sphere]: heights above y = 0, spheres in id order, one frame every dump interval
+    from the first to the last. A missing frame or sphere means a damaged file (a resumed run
+    rewrites every frame after its restart), so it raises BinningError instead of a gap."""
+    steps = np.array(sorted(frames))
+    every = setup["diffusion"]["every_steps"]
+    if not np.array_equal(steps, np.arange(steps[0], steps[-1] + 1, every)):
+        raise BinningError(f"diffusion.dump: {len(steps)} frames are not one every {every} steps "
+                           f"from step {steps[0]} to {steps[-1]}")
+    ids = np.sort(frames[steps[0]][0])
+    heights = np.empty((len(steps), len(ids)))
+    for row, step in enumerate(steps):
+        frame_ids, z = frames[step]
+        order = np.argsort(frame_ids)
+        if not np.array_equal(frame_ids[order], ids):
+            raise BinningError(f"diffusion.dump: the spheres of step {step} differ from those of step {steps[0]}")
+        heights[row] = z[order] - setup["base_reference_z"]
+    return heights
+
+
+def vertical_msd(heights: np.ndarray, interval: float, lags, width: float) -> pd.DataFrame:
+    """Rows (y, tau, msd_y, count): msd_y = <(y_i(t0 + tau) - y_i(t0))^2> over the spheres i and
+    time origins t0 (every frame) whose mean height over the frames of [t0, t0 + tau] falls
+    in the bin of centre y (width w, edges on y = 0; below y = 0 dropped); count = pairs
+    (i, t0) averaged. Lags longer than half the sampled span are left out: too few origins."""
+    n_frames = len(heights)
+    cumulative = np.vstack([np.zeros(heights.shape[1]), np.cumsum(heights, axis=0)])
+    rows = []
+    for tau in lags:
+        shift = int(round(tau / interval))
+        if 2 * shift > n_frames - 1:
+            continue
+        squared = (heights[shift:] - heights[:-shift]) ** 2
+        mean_height = (cumulative[shift + 1:] - cumulative[:n_frames - shift]) / (shift + 1)
+        inside = mean_height >= 0.0
+        index = (mean_height[inside] / width).astype(int)
+        count = np.bincount(index)
+        total = np.bincount(index, weights=squared[inside])
+        for b in np.flatnonzero(count):
+            rows.append({"y": (b + 0.5) * width, "tau": tau, "msd_y": total[b] / count[b], "count": int(count[b])})
+    return pd.DataFrame(rows, columns=["y", "tau", "msd_y", "count"])
+
+
+def diffusion_table(out_dir: str | Path) -> pd.DataFrame:
+    """The diffusion table of a run made with dem.diffusion_from, from its diffusion.dump."""
+    out = Path(out_dir)
+    setup = read_setup(out)
+    path = out / "diffusion.dump"
+    frames = read_dump_heights(path) if path.is_file() else {}
+    if len(frames) < 2:
+        raise BinningError(f"{out}: diffusion.dump holds {len(frames)} complete frame(s); "
+                           f"the scene's dem.diffusion_from = {setup['diffusion']['from']:g} asks for them")
+    heights = height_series(frames, setup)
+    table = vertical_msd(heights, setup["diffusion"]["interval"], DIFFUSION_LAGS, DIFFUSION_BIN_WIDTH)
+    if table.empty:
+        raise BinningError(f"{out}: diffusion.dump spans {(len(heights) - 1) * setup['diffusion']['interval']:g} "
+                           f"time units, under twice the shortest lag {DIFFUSION_LAGS[0]:g}")
+    return table
+
+
 def write_contract(out_dir: str | Path, profiles: pd.DataFrame | None = None,
                    series: pd.DataFrame | None = None) -> None:
     """out_dir/profiles.csv and out_dir/timeseries.csv from the given frames, or from the raw
-    outputs of out_dir (never reruns DEM and never touches run.json, which the pipeline's
-    binning rule reads as its input)."""
+    outputs of out_dir, and out_dir/diffusion.csv where the scene asked for it (never reruns
+    DEM and never touches run.json, which the pipeline's binning rule reads as its input)."""
     if profiles is None or series is None:
         profiles, series = bin_outputs(out_dir)
-    write_profiles(profiles, Path(out_dir) / "profiles.csv")
+    write_profiles(profiles, Path(out_dir) / "profiles.csv", DEM_PROFILE_COLUMNS)
     write_timeseries(series, Path(out_dir) / "timeseries.csv")
+    if read_setup(out_dir).get("diffusion"):
+        write_diffusion(diffusion_table(out_dir), Path(out_dir) / "diffusion.csv")
 
 
 SLIP_WINDOWS = 5

@@ -9,7 +9,8 @@ Writes into the output folder:
                     scene fingerprint: a folder holding a run of another scene is cleared)
 
 Only what the scene needs is generated: one atom type for a single-species layer,
-no dump unless dem.snapshots_every is set, no binning fixes with dem.diagnostics false.
+no dump unless dem.snapshots_every or dem.diffusion_from is set, no binning fixes with
+dem.diagnostics false.
 """
 from __future__ import annotations
 
@@ -22,14 +23,14 @@ from string import Template
 from continuum.scene import Scene
 
 from .packing import Packing, build_packing
-from .settings import (AVERAGING_WINDOW, SAMPLE_INTERVAL, DemSettings, default_t_settle,
+from .settings import (AVERAGING_WINDOW, DIFFUSION_INTERVAL, SAMPLE_INTERVAL, DemSettings, default_t_settle,
                        hooke_damping, lightest_reduced_mass, load_dem_settings, species_diameters)
 
 TEMPLATES = Path(__file__).with_name("templates")
 SETUP_FILE = "dem_setup.json"
 INPUT_FILES = ("chute.data", "in.contact", "in.settle", "in.chute")
 RUN_OUTPUTS = ("*.restart", "log.*.lammps", "profiles.chunk", "timeseries.dat", "snapshot.*.dump",
-               "profiles.csv", "timeseries.csv", "run.json", "costs.json")
+               "diffusion.dump", "profiles.csv", "timeseries.csv", "diffusion.csv", "run.json", "costs.json")
 PARTICLE_DENSITY = 6.0 / math.pi  # small sphere mass 1
 NEIGHBOR_SKIN = 0.2
 
@@ -136,21 +137,23 @@ def bin_layout(scene: Scene, settings: DemSettings, packing: Packing) -> tuple[f
 def profile_columns(scene: Scene) -> list[str]:
     """Per-species columns of the profiles fix, in file order (the binning reads them by name)."""
     return [f"{quantity}_{kind}" for kind in species_groups(scene)
-            for quantity in ("volume", "momentum_x", "stress_trace", "stress_xz")]
+            for quantity in ("volume", "momentum_x", "stress_trace", "stress_zz", "stress_xz")]
 
 
 def diagnostics_text(scene: Scene, schedule: Schedule, bins: tuple[float, float, int],
                      base_reference_z: float) -> str:
     """Binning inside LAMMPS: per bin (by sphere centre) and species, the window average of the
-    sums of volume, x momentum, stress trace and xz stress (stress/atom: -stress * volume,
-    full velocities; the binning removes the streaming part and spreads each species'
-    sums over the bins its spheres span). Species centre-of-mass heights and v_avg per window."""
+    sums of volume, x momentum, stress trace, zz (vertical normal) and xz stress (stress/atom:
+    -stress * volume, full velocities; the binning removes the streaming part and spreads each
+    species' sums over the bins its spheres span). Species centre-of-mass heights and v_avg
+    per window."""
     lo, width, count = bins
     groups = species_groups(scene)
     types = atom_types(scene)
     averaging = f"{schedule.sample_every} {schedule.samples} {schedule.output_every}"
     per_atom = {"volume": "PI/6*(2*radius)^3", "momentum_x": "mass*vx",
-                "stress_trace": "c_stress[1]+c_stress[2]+c_stress[3]", "stress_xz": "c_stress[5]"}
+                "stress_trace": "c_stress[1]+c_stress[2]+c_stress[3]", "stress_zz": "c_stress[3]",
+                "stress_xz": "c_stress[5]"}
     lines = [
         f"compute         bins flow chunk/atom bin/1d z {lo:.10g} {width:.10g} "
         f"bound z {lo:.10g} {lo + count * width:.10g} discard yes units box",
@@ -168,6 +171,16 @@ def diagnostics_text(scene: Scene, schedule: Schedule, bins: tuple[float, float,
     lines.append(f"fix             series flow ave/time {averaging} "
                  + " ".join(f"v_ycom_{kind}" for kind in groups) + " v_v_avg append timeseries.dat")
     return "\n".join(lines)
+
+
+def diffusion_dump_text(settings: DemSettings, schedule: Schedule) -> str:
+    """Heights of the flowing spheres every DIFFUSION_INTERVAL from dem.diffusion_from to t_end,
+    appended by every invocation to one file (z needs no unwrapping: the box is not periodic
+    in z). A frame at an invocation's first step repeats the one its predecessor wrote last;
+    the diffusion binning keeps one copy of each step."""
+    every = _steps(DIFFUSION_INTERVAL, schedule.dt)
+    return (f"dump            diffusion flow custom {every} diffusion.dump id z\n"
+            f"dump_modify     diffusion append yes delay {_steps(settings.diffusion_from, schedule.dt)}")
 
 
 def scene_fingerprint(scene: Scene) -> dict:
@@ -218,6 +231,8 @@ def generate(scene: Scene, out_dir: str | Path) -> dict:
     if settings.snapshots_every:
         diagnostics.append(f"dump            snapshots all custom {_steps(settings.snapshots_every, schedule.dt)} "
                            "snapshot.*.dump id type diameter x y z vx vy vz")
+    if settings.diffusion_from is not None:
+        diagnostics.append(diffusion_dump_text(settings, schedule))
     flow = _InputTemplate((TEMPLATES / "in.chute").read_text()).substitute(
         common, angle_deg=f"{scene.angle_deg:.10g}", diagnostics="\n".join(diagnostics),
         thermo_velocity="v_v_avg")
@@ -243,6 +258,9 @@ def generate(scene: Scene, out_dir: str | Path) -> dict:
                      "end_steps": schedule.end, "restart_steps": schedule.restart_every,
                      "thermo_steps": schedule.thermo_every, "settle_steps": schedule.settle},
         "output_every": scene.output_every, "t_end": scene.t_end,
+        "diffusion": None if settings.diffusion_from is None else {
+            "from": settings.diffusion_from, "interval": DIFFUSION_INTERVAL,
+            "every_steps": _steps(DIFFUSION_INTERVAL, schedule.dt)},
         "initial_lattice_top_y": float(packing.top_z - packing.base_reference_z),
         "n_atoms": int(len(packing.species)),
     }

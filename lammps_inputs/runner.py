@@ -308,7 +308,7 @@ def run_scene(scene_source, out_dir: str | Path, threads: int = 1, mpi: int = 1,
     setup = ensure_generated(scene, out)
     record = provenance(scene, setup, settings, out, launch)
     record["restarts_used"] = ledger.get("restarts_used", 0)
-    for stale in ("profiles.csv", "timeseries.csv"):
+    for stale in ("profiles.csv", "timeseries.csv", "diffusion.csv"):
         (out / stale).unlink(missing_ok=True)
 
     def costs() -> dict:

@@ -17,6 +17,10 @@ CONTACT_MODELS = ("granular", "hooke_history")
 SAMPLE_INTERVAL = 0.1
 AVERAGING_WINDOW = 2.0
 STEPS_PER_CONTACT = 25
+# Vertical diffusion (dem.diffusion_from): sphere heights every DIFFUSION_INTERVAL (whole
+# sampling intervals, so whole steps), mean-square displacements over these lags (time units).
+DIFFUSION_INTERVAL = 0.5
+DIFFUSION_LAGS = (1.0, 2.0, 4.0, 8.0, 16.0, 32.0, 64.0)  # 64: a strain of 4 at gammadot 0.06 (21 deg)
 
 
 @dataclass(frozen=True)
@@ -41,6 +45,7 @@ class DemSettings:
     thermo_every: float
     diagnostics: bool
     size_spread: float
+    diffusion_from: float | None
 
     def as_record(self) -> dict[str, Any]:
         return asdict(self)
@@ -185,6 +190,12 @@ def load_dem_settings(scene: Scene) -> DemSettings:
                               "flow_check_time > 0: time after the tilt by which the layer must flow")
     thermo_every = _number(scene, raw, "thermo_every", 1.0, lambda v: _is_multiple(v, dt),
                            "a positive multiple of dt (progress and NaN-check interval)")
+    # the dumped span must hold the shortest lag twice: one lag over several time origins
+    latest_start = scene.t_end - 2.0 * DIFFUSION_LAGS[0]
+    diffusion_from = _number(scene, raw, "diffusion_from", None, lambda v: 0 <= v <= latest_start,
+                             f"0 <= diffusion_from <= t_end - {2.0 * DIFFUSION_LAGS[0]:g} = {latest_start:g}: "
+                             "time from which sphere heights are dumped for the vertical diffusion "
+                             "(unset: no dump)")
     return DemSettings(
         box=(float(box[0]), float(box[1])), seed=seed, contact=contact, kn=kn, kt_ratio=kt_ratio,
         friction=friction, restitution=restitution, tangential_damping=tangential_damping, dt=dt,
@@ -192,4 +203,5 @@ def load_dem_settings(scene: Scene) -> DemSettings:
         bin_width=bin_width, packing_fraction=packing_fraction, base_jitter=base_jitter,
         min_flow_velocity=min_flow_velocity, flow_check_time=flow_check_time,
         thermo_every=thermo_every, diagnostics=diagnostics, size_spread=size_spread,
+        diffusion_from=diffusion_from,
     )

@@ -20,11 +20,16 @@ def quiet(_text: str) -> None:
     """Progress sink: tests keep their output clean."""
 
 
+def lnb_scene() -> dict:
+    """The tiny r = 2 LNB chute with the vertical-diffusion dump from t = 12 (frames 12..40)."""
+    return tiny_scene(dem={"diffusion_from": 12})
+
+
 @pytest.fixture(scope="session")
 def lnb_run(tmp_path_factory):
     """An unbroken r = 2 LNB run to t = 40 (the reference for physics and resume tests)."""
     out = tmp_path_factory.mktemp("lnb")
-    record = run_scene(tiny_scene(), out, progress=quiet)
+    record = run_scene(lnb_scene(), out, progress=quiet)
     return out, record
 
 

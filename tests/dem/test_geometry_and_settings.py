@@ -10,7 +10,9 @@ import yaml
 
 from continuum.scene import SceneError, load_scene
 from lammps_inputs import generate, load_dem_settings, run_scene
-from lammps_inputs.binning import spreading_matrix, sphere_fraction_below
+from lammps_inputs.binning import (height_series, read_dump_heights, spreading_matrix, sphere_fraction_below,
+                                   vertical_msd)
+from lammps_inputs.generate import read_setup
 from lammps_inputs.packing import OverlapError, Packing, build_packing, check_no_overlaps
 from lammps_inputs.settings import contact_time, hooke_damping, restitution_of_pair
 
@@ -20,7 +22,8 @@ from .conftest import tiny_scene
 @pytest.mark.parametrize("field, value", [
     ("box", [3.9, 20]), ("box", "big"), ("seed", -1), ("contact", "hertz"), ("dt", 0.01),
     ("dt", 0.00015), ("restart_every", 3), ("bin_width", 0), ("base_jitter", 2), ("wall", True),
-    ("diagnostics", "yes"), ("restitution", 1.5),
+    ("diagnostics", "yes"), ("restitution", 1.5), ("diffusion_from", -1), ("diffusion_from", 39),
+    ("diffusion_from", "late"),
 ])
 def test_invalid_dem_field_fails_before_lammps_naming_the_field(tmp_path, field, value):
     scene = tiny_scene(dem={field: value})
@@ -74,6 +77,55 @@ def test_bidisperse_input_bins_both_species_and_dumps_only_on_request(tmp_path):
     chute = (tmp_path / "in.chute").read_text()
     assert "2 atom types" in (tmp_path / "chute.data").read_text()
     assert "v_volume_L" in chute and "v_ycom_S" in chute and "dump            snapshots" in chute
+
+
+def test_diffusion_dump_only_on_request_every_half_time_unit_from_its_start(tmp_path):
+    generate(load_scene(tiny_scene()), tmp_path / "off")
+    assert "diffusion" not in (tmp_path / "off" / "in.chute").read_text()
+    assert read_setup(tmp_path / "off")["diffusion"] is None
+    generate(load_scene(tiny_scene(dem={"diffusion_from": 12})), tmp_path / "on")
+    setup = read_setup(tmp_path / "on")
+    every = round(0.5 / setup["schedule"]["dt"])
+    assert setup["diffusion"] == {"from": 12.0, "interval": 0.5, "every_steps": every}
+    chute = (tmp_path / "on" / "in.chute").read_text()
+    assert f"dump            diffusion flow custom {every} diffusion.dump id z" in chute
+    assert f"append yes delay {24 * every}" in chute
+
+
+def dump_frame(step: int, ids, z) -> str:
+    rows = "".join(f"{i} {h:.6g}\n" for i, h in zip(ids, z))
+    return (f"ITEM: TIMESTEP\n{step}\nITEM: NUMBER OF ATOMS\n{len(ids)}\nITEM: BOX BOUNDS pp pp fm\n"
+            f"0 6\n0 6\n-0.5 20\nITEM: ATOMS id z\n{rows}")
+
+
+def test_dump_reader_keeps_the_later_copy_and_skips_a_frame_cut_short(tmp_path):
+    dump = tmp_path / "diffusion.dump"
+    # a killed invocation wrote step 20 (wrong) and half of step 30; the resume rewrote both
+    dump.write_text(dump_frame(10, [2, 1], [1.0, 2.0]) + dump_frame(20, [1, 2], [9.0, 9.0])
+                    + dump_frame(30, [1, 2], [3.0, 4.0])[:-6] + dump_frame(20, [1, 2], [2.5, 1.5])
+                    + dump_frame(30, [2, 1], [2.0, 3.0]))
+    frames = read_dump_heights(dump)
+    assert sorted(frames) == [10, 20, 30]
+    heights = height_series(frames, {"diffusion": {"every_steps": 10}, "base_reference_z": 0.5})
+    assert heights.tolist() == [[1.5, 0.5], [2.0, 1.0], [2.5, 1.5]]  # ids in order, y = z - y0
+    del frames[20]
+    with pytest.raises(RuntimeError, match="not one every 10 steps"):
+        height_series(frames, {"diffusion": {"every_steps": 10}, "base_reference_z": 0.5})
+
+
+def test_vertical_msd_of_a_random_walk_is_two_d_tau_in_its_height_bin():
+    """Independent Gaussian steps of variance 2 D dt: msd_y = 2 D tau exactly in expectation;
+    with 400 walkers over 2000 frames the relative error is about 1% at tau = 8."""
+    rng = np.random.default_rng(3)
+    diffusivity, interval = 0.01, 0.5
+    steps = rng.normal(0.0, np.sqrt(2 * diffusivity * interval), size=(2000, 400))
+    heights = 30.3 + np.cumsum(steps, axis=0)  # 4.5 d rms at the end: never below y = 0
+    table = vertical_msd(heights, interval, (1.0, 4.0, 8.0, 2000.0), 1.0)
+    assert sorted(table["tau"].unique()) == [1.0, 4.0, 8.0]  # a lag over half the span is left out
+    for tau, group in table.groupby("tau"):
+        pooled = (group["msd_y"] * group["count"]).sum() / group["count"].sum()
+        assert pooled == pytest.approx(2 * diffusivity * tau, rel=0.05)
+    assert table.groupby("tau")["count"].sum()[1.0] == 400 * (2000 - 2)
 
 
 def test_generation_is_deterministic(tmp_path):

@@ -15,10 +15,11 @@ import yaml
 
 from continuum.scene import load_scene
 from lammps_inputs import generate, load_lammps, run_scene
+from lammps_inputs.binning import read_dump_heights
 from lammps_inputs.generate import read_setup
 from lammps_inputs.runner import DemRunError, flow_restarts, restart_step
 
-from .conftest import quiet, tiny_scene
+from .conftest import lnb_scene, quiet, tiny_scene
 
 pytestmark = pytest.mark.lammps
 
@@ -103,11 +104,56 @@ def test_monodisperse_layer_reaches_a_steady_bagnold_like_profile(mono_run):
     assert profiles["f_L"].isna().all()  # r = 1: no large species, never invented
 
 
+def test_vertical_normal_stress_carries_the_overburden(mono_run):
+    """Steady layer, time average over t in (100, 200], bulk bins (1.5 d from the base, whose
+    contact virial is half unbinned, and from the dilute surface). Momentum balance:
+    sigma_yy = rho_p g cos(theta) (W(y) + W_top), W(y) = integral_y^h phi dy of the binned phi,
+    W_top the spheres above the free surface (dropped from the profiles: the fit's intercept,
+    0.12 d of solid here, positive); and tau = tan(theta) sigma_yy, the same weight.
+    Measured: slope 1.000, tau / (tan sigma_yy) 0.97..1.03 per bin, 0.988 on average. The
+    tolerances, 6% on the slope and 3% (mean) / 7% (per bin) on tau, are about three times the
+    spread of these numbers over the choice of margin (1 to 2 d: slope 0.95 to 1.00) and the
+    window-to-window scatter of a 6 d box (10% per window, about 2% over the 50 windows)."""
+    out, _ = mono_run
+    profiles = pd.read_csv(out / "profiles.csv")
+    steady = profiles[profiles["t"] > 100].groupby("y")[["phi", "sigma_yy", "P", "tau"]].mean().sort_index()
+    width = read_setup(out)["bins"]["width"]
+    theta = np.radians(25)
+    above = np.cumsum((steady["phi"] * width)[::-1])[::-1] - 0.5 * steady["phi"] * width
+    weight = 6 / np.pi * np.cos(theta) * above
+    height = steady.index.max() + width / 2
+    bulk = (steady.index > 1.5) & (steady.index < height - 1.5)
+    slope, intercept = np.polyfit(weight[bulk], steady["sigma_yy"][bulk], 1)
+    assert slope == pytest.approx(1.0, abs=0.06) and intercept > 0
+    shear_ratio = (steady["tau"] / (np.tan(theta) * steady["sigma_yy"]))[bulk]
+    assert shear_ratio.mean() == pytest.approx(1.0, abs=0.03)
+    assert shear_ratio.to_numpy() == pytest.approx(1.0, abs=0.07)
+    # P and sigma_yy share one stress measurement: their ratio is 1 - a tan(theta), a small
+    assert (steady["P"] / steady["sigma_yy"])[bulk].mean() == pytest.approx(1.0, abs=0.1)
+
+
+def test_diffusion_table_only_where_the_scene_asks_and_msd_grows_with_lag(lnb_run, mono_run):
+    out, _ = lnb_run
+    table = pd.read_csv(out / "diffusion.csv")
+    assert list(table.columns) == ["y", "tau", "msd_y", "count"]
+    # frames over t in [12, 40] (28 time units): lags up to half of it
+    assert sorted(table["tau"].unique()) == [1.0, 2.0, 4.0, 8.0]
+    assert (table["y"] > 0).all() and (table["count"] > 0).all()
+    wide = table[table["count"] >= 100].pivot(index="y", columns="tau", values="msd_y").dropna()
+    assert len(wide) >= 5
+    assert (np.diff(wide.to_numpy(), axis=1) > 0).all()
+    mean = wide.mean()
+    assert mean[8.0] / mean[4.0] > 1.4  # grows at least about linearly, not saturating
+    mono, _ = mono_run
+    assert not (mono / "diffusion.dump").exists() and not (mono / "diffusion.csv").exists()
+    assert "dump" not in (mono / "in.chute").read_text()
+
+
 def test_interrupted_run_resumes_to_the_same_binned_files(lnb_run, tmp_path):
     reference, _ = lnb_run
     out = tmp_path / "resumed"
     scene_file = tmp_path / "scene.yaml"
-    scene_file.write_text(yaml.safe_dump(tiny_scene()))
+    scene_file.write_text(yaml.safe_dump(lnb_scene()))
     proc = subprocess.Popen([sys.executable, "-m", "lammps_inputs", "run", str(scene_file), "--out", str(out)],
                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     dt = None
@@ -130,8 +176,11 @@ def test_interrupted_run_resumes_to_the_same_binned_files(lnb_run, tmp_path):
     assert record["wall_s"] > first["wall_s"] > 0  # the first attempt's cost is not lost
     assert not (out / "profiles.csv").exists()
     subprocess.run([sys.executable, "-m", "lammps_inputs", "bin", str(out)], check=True)
-    for name in ("profiles.csv", "timeseries.csv"):
+    for name in ("profiles.csv", "timeseries.csv", "diffusion.csv"):
         assert (out / name).read_text() == (reference / name).read_text()
+    # the resumed dump holds frames twice (the killed invocation's, each restart's first): one kept
+    dump = out / "diffusion.dump"
+    assert dump.read_text().count("ITEM: TIMESTEP") > len(read_dump_heights(dump)) == 57
 
 
 def test_a_layer_below_its_yield_angle_fails_saying_it_does_not_flow(tmp_path):

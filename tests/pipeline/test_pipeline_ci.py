@@ -7,7 +7,7 @@ import pandas as pd
 import pytest
 import yaml
 
-from continuum.contract import PROFILE_COLUMNS, TIMESERIES_COLUMNS
+from continuum.contract import DEM_PROFILE_COLUMNS, PROFILE_COLUMNS, TIMESERIES_COLUMNS
 from tests.helpers import REPO, run_snakemake
 
 pytestmark = [pytest.mark.pipeline, pytest.mark.lammps]
@@ -67,7 +67,7 @@ def test_contract_files_of_each_source(results, name):
         folder = results / name / source
         prof = pd.read_csv(folder / "profiles.csv")
         series = pd.read_csv(folder / "timeseries.csv")
-        assert list(prof.columns) == list(PROFILE_COLUMNS)
+        assert list(prof.columns) == list(DEM_PROFILE_COLUMNS if source == "dem" else PROFILE_COLUMNS)
         assert list(series.columns) == list(TIMESERIES_COLUMNS)
         assert set(prof["source"]) == set(series["source"]) == {source}
         assert json.loads((folder / "run.json").read_text())["wall_s"] > 0
