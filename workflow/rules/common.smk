@@ -53,6 +53,7 @@ def _load_scenes(patterns):
             "dem_definition": {k: raw.get(k) for k in DEM_KEYS},
             "size_ratio": scene.size_ratio,
             "dem": scene.dem is not None,
+            "diffusion": (scene.dem or {}).get("diffusion_from") is not None,
             "continuum": scene.continuum is not None,
             "monodisperse": scene.monodisperse,
         }
@@ -129,6 +130,8 @@ if config["dem_archive_only"]:
               f"DEM run: {', '.join(unarchived)}", file=sys.stderr)
     SCENES = {name: s for name, s in SCENES.items() if name not in unarchived}
 DEM_SCENES = [name for name, s in SCENES.items() if s["dem"]]
+# DEM scenes that also make diffusion.csv (dem.diffusion_from): their binning and archive rules add it.
+DIFFUSION_SCENES = [name for name in DEM_SCENES if SCENES[name]["diffusion"]]
 CONTINUUM_SCENES = [name for name, s in SCENES.items() if s["continuum"]]
 # One-way coupling (velocity from DEM) only where there is DEM and a segregation equation.
 ONE_WAY_SCENES = [
@@ -183,7 +186,8 @@ TO_ARCHIVE = [name for name in DEM_SCENES if ARCHIVE and name not in ARCHIVED]
 
 
 def dem_file(scene, part):
-    """A DEM output of a scene (part: profiles.csv, timeseries.csv, run.json or benchmark):
+    """A DEM output of a scene (part: profiles.csv, timeseries.csv, run.json, diffusion.csv
+    where the scene has dem.diffusion_from, or benchmark):
     from the archive where the scene's run is archived, else from this run's results."""
     if scene in ARCHIVED:
         return f"{ARCHIVE}/{scene}/" + ("dem_run.tsv" if part == "benchmark" else part)

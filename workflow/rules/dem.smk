@@ -55,12 +55,23 @@ rule dem_bin:
         timeseries=f"{RESULTS}/{{scene}}/dem/timeseries.csv",
     params:
         out=lambda wildcards: f"{scene_dir(wildcards)}/dem",
+    wildcard_constraints:
+        scene=_alternatives(set(DEM_SCENES) - set(DIFFUSION_SCENES)),
     log:
         f"{RESULTS}/{{scene}}/logs/dem_bin.log",
     conda:
         "../../envs/dem.yaml"
     shell:
         "python -m lammps_inputs bin {params.out} > {log} 2>&1"
+
+
+# A scene with dem.diffusion_from: the same binning also writes diffusion.csv.
+use rule dem_bin as dem_bin_diffusion with:
+    output:
+        **rules.dem_bin.output,
+        diffusion=f"{RESULTS}/{{scene}}/dem/diffusion.csv",
+    wildcard_constraints:
+        scene=_alternatives(DIFFUSION_SCENES),
 
 
 rule archive_dem:
@@ -80,13 +91,24 @@ rule archive_dem:
     params:
         definition=lambda wildcards: SCENES[wildcards.scene]["dem_definition"],
     wildcard_constraints:
-        scene=_alternatives(TO_ARCHIVE),
+        scene=_alternatives(set(TO_ARCHIVE) - set(DIFFUSION_SCENES)),
     log:
         f"{RESULTS}/{{scene}}/logs/archive_dem.log",
     conda:
         "../../envs/continuum.yaml"
     script:
         "../scripts/archive_dem.py"
+
+
+use rule archive_dem as archive_dem_diffusion with:
+    input:
+        **rules.archive_dem.input,
+        diffusion=rules.dem_bin_diffusion.output.diffusion,
+    output:
+        **rules.archive_dem.output,
+        diffusion=f"{ARCHIVE}/{{scene}}/diffusion.csv",
+    wildcard_constraints:
+        scene=_alternatives(set(TO_ARCHIVE) & set(DIFFUSION_SCENES)),
 
 
 rule archive:

@@ -5,9 +5,12 @@ rule rheology_fit:
     input:
         profiles=[dem_file(name, "profiles.csv") for name in RHEOLOGY_SCENES],
         scenes=[SCENES[name]["path"] for name in RHEOLOGY_SCENES],
+        # beside the layer's profiles.csv; layers without dem.diffusion_from have none
+        diffusion=[dem_file(name, "diffusion.csv") for name in RHEOLOGY_SCENES if name in DIFFUSION_SCENES],
     output:
         table=f"{RESULTS}/validation/rheology_fit.csv",
         points=f"{RESULTS}/validation/rheology_points.csv",
+        diffusion=f"{RESULTS}/validation/diffusion_points.csv",
         figure=report(
             f"{RESULTS}/validation/rheology_fit.png",
             caption="../report/rheology_fit.rst",

@@ -6,9 +6,11 @@ import yaml
 
 
 def main(inputs: dict, outputs: dict, definition: dict):
-    for key in ("profiles", "timeseries", "run", "benchmark", "lammps_input"):
+    """Copy each input to the output of the same name (diffusion.csv too, where the scene makes
+    it), and write the DEM definition the archive stands for."""
+    for key, source in inputs.items():
         Path(outputs[key]).parent.mkdir(parents=True, exist_ok=True)
-        shutil.copyfile(inputs[key], outputs[key])
+        shutil.copyfile(source, outputs[key])
     Path(outputs["scene"]).write_text(yaml.safe_dump(definition, sort_keys=False))
 
 
