@@ -8,6 +8,8 @@ import yaml
 from tests.helpers import REPO, run_snakemake
 
 CONFIGS = sorted((REPO / "workflow/config").glob("*.yaml"))
+# What a DEM run depends on (workflow/rules/common.smk DEM_KEYS): an archive counts while these match.
+DEM_KEYS = ("size_ratio", "f_large", "angle_deg", "layer_height", "initial", "t_end", "output_every", "dem")
 
 
 def planned_jobs(output: str) -> dict:
@@ -45,7 +47,8 @@ def test_every_scene_set_plans(config, tmp_path):
     settings = yaml.safe_load(config.read_text())
     scenes = [yaml.safe_load(p.read_text()) for pattern in settings["scenes"] for p in REPO.glob(pattern)]
     archive = REPO / settings["dem_archive"] if settings.get("dem_archive") else None
-    archived = {s["name"] for s in scenes if archive and (archive / s["name"] / "run.json").exists()}
+    archived = {s["name"] for s in scenes if archive and (archive / s["name"] / "run.json").exists()
+                and yaml.safe_load((archive / s["name"] / "scene.yaml").read_text()) == {k: s.get(k) for k in DEM_KEYS}}
     assert jobs["figures"] == jobs["compare"] == len(scenes)
     assert jobs.get("dem_run", 0) == sum("dem" in s and s["name"] not in archived for s in scenes)
     assert jobs["html_report"] == 1
