@@ -10,3 +10,4 @@ dem:
   - 6
   - 6
   seed: 1
+  diffusion_from: 150
