@@ -83,3 +83,14 @@ def test_recovers_the_drag_coefficient_above_a_bumpy_base(tmp_path):
     result = yaml.safe_load(out.read_text())
     assert result["params"]["c"] == pytest.approx(5.0, rel=0.05)
     assert result["ycom_change_rms_error"] < 3e-3
+
+
+def test_measured_closures_freeze_what_the_dem_measured(tmp_path, caplog):
+    table = tmp_path / "rheology_fit.csv"
+    pd.DataFrame({"parameter": ["mu_s", "a", "b"], "fitted": [0.37, 0.083, np.nan]}).to_csv(table, index=False)
+    with caplog.at_level("WARNING"):
+        frozen = calibrate.measured_closures(str(table), ["a", "b"])
+    assert frozen == {"a": 0.083}  # b unmeasured (NaN): keeps its default, never NaN
+    assert "b not measured" in caplog.text
+    assert calibrate.measured_closures(str(table), ["a"]) == {"a": 0.083}
+    assert calibrate.measured_closures(None, ["a", "b"]) == {}

@@ -17,4 +17,5 @@ calibration:
   training: [r1.5-lnb-f0.50-reduced]  # one training scene: every other mixture is held back
   fit: [c]
   measured_a: true
+  measured_b: true
   max_evaluations: 60

@@ -177,9 +177,16 @@ def calibration_inputs(wildcards):
         "dem_timeseries": [dem_file(name, "timeseries.csv") for name in TRAINING_SCENES],
         "dem_runs": [dem_file(name, "run.json") for name in TRAINING_SCENES],
     }
-    if RHEOLOGY_SCENES and CALIBRATION.get("measured_a", True):
+    if measured_closures():
         files["rheology"] = f"{RESULTS}/validation/rheology_fit.csv"
     return files
+
+
+def measured_closures():
+    """Closure constants the calibration freezes at their DEM-measured values (needs rheology)."""
+    if not RHEOLOGY_SCENES:
+        return []
+    return [name for name in ("a", "b") if CALIBRATION.get(f"measured_{name}", True)]
 
 
 TO_ARCHIVE = [name for name in DEM_SCENES if ARCHIVE and name not in ARCHIVED]

@@ -35,6 +35,7 @@ rule calibrate:
     params:
         training=TRAINING_SCENES,
         fit=lambda wildcards: CALIBRATION.get("fit", ["c"]),
+        measured=lambda wildcards: measured_closures(),
         max_evaluations=lambda wildcards: CALIBRATION.get("max_evaluations", 60),
     log:
         f"{RESULTS}/validation/logs/calibrate.log",

@@ -31,6 +31,7 @@ properties:
         uniqueItems: true
         default: [c]
       measured_a: {type: boolean, default: true, description: "freeze a at its DEM-measured value (needs rheology)"}
+      measured_b: {type: boolean, default: true, description: "freeze b at its DEM-measured value (needs rheology layers with dem.diffusion_from)"}
       max_evaluations: {type: integer, minimum: 4, default: 60}
     required: [training]
     additionalProperties: false

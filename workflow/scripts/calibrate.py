@@ -6,8 +6,8 @@ first DEM window (RMS over the DEM output times, as a fraction of the DEM layer 
 `ycom_change_error`), with the model run exactly as in the pipeline (DEM initial profile and
 amount of material). The report's metric is the absolute ycom error, which also holds the
 start geometry. The
-stress anisotropy a, where the rheology fit exists, is frozen at its DEM-measured value
-first. Search: Nelder-Mead in (ln c[, k]) from the defaults. c and k are nearly degenerate
+stress anisotropy a and the diffusivity constant b, where the rheology fit measured them,
+are frozen at their DEM-measured values first (config calibration.measured_a, measured_b). Search: Nelder-Mead in (ln c[, k]) from the defaults. c and k are nearly degenerate
 on LNB training scenes (both scale the segregation speed: a fit of both to data made with
 c = 5, k = 0.5 lands near c = 4.1, k = 0 with the same ycom), so the default fits c alone. The frozen values go to
 calibration.yaml, which every scene's continuum run then uses (unless the scene sets them);
@@ -33,11 +33,16 @@ import continuum_scene  # noqa: E402
 from continuum import run_scene  # noqa: E402
 
 
-def measured_a(rheology_csv):
-    if not rheology_csv:
+def measured_closures(rheology_csv, names):
+    """The closure constants `names` (a, b) as our DEM measured them (rheology_fit.csv), to be
+    frozen in the calibration; one the DEM did not measure (NaN) keeps its default, logged."""
+    if not rheology_csv or not names:
         return {}
-    fit = pd.read_csv(rheology_csv).set_index("parameter")
-    return {"a": float(fit.loc["a", "fitted"])}
+    fit = pd.read_csv(rheology_csv).set_index("parameter")["fitted"]
+    measured = {name: float(fit[name]) for name in names if math.isfinite(fit.get(name, math.nan))}
+    for name in sorted(set(names) - set(measured)):
+        logging.warning("%s not measured by the rheology fit: it keeps its default", name)
+    return measured
 
 
 def ycom_objective(params, cases, workdir):
@@ -117,5 +122,5 @@ if __name__ == "__main__":
     training = [dict(name=name, scene=inputs.scenes[i], dem_profiles=inputs.dem_profiles[i],
                      dem_timeseries=inputs.dem_timeseries[i], dem_run=inputs.dem_runs[i])
                 for i, name in enumerate(names)]
-    main(training, measured_a(inputs.get("rheology")), snakemake.output.calibration, snakemake.output.trace,
+    main(training, measured_closures(inputs.get("rheology"), snakemake.params.measured), snakemake.output.calibration, snakemake.output.trace,
          snakemake.params.fit, snakemake.params.max_evaluations)
