@@ -24,6 +24,13 @@ SEED_NOISE_COLUMNS = {"ycom_seed_noise": ("ycom_L", "ycom_S"), "f_L_seed_noise":
                       "v_x_seed_noise": ("v_x_profile",)}
 
 
+def worse_species(*values: float) -> float:
+    """The larger of the species' values (the goal is judged on the worse one); NaN if none
+    exists (a monodisperse scene has no one-way run)."""
+    known = [v for v in values if np.isfinite(v)]
+    return max(known) if known else float("nan")
+
+
 def noise_pair(scene: str, noise: pd.DataFrame):
     """The measured (reference, replica) pair whose seed noise stands beside a scene: its own
     pair, else the first measured; None where none was measured."""
@@ -52,21 +59,21 @@ def validation_table(metrics: pd.DataFrame, roles: dict, size_ratios: dict, nois
             return float(hit.iloc[0]) if len(hit) else np.nan
 
         two_way = group[group["model"] == "continuum"].iloc[0]
-        ycom = np.nanmax([value("continuum", "ycom_L"), value("continuum", "ycom_S")])
+        ycom = worse_species(value("continuum", "ycom_L"), value("continuum", "ycom_S"))
         role = roles[scene]
         seed = seed_noise_columns(scene, role, noise)
         rows.append(dict(
             scene=scene, role=role, size_ratio=size_ratios[scene],
             ycom_error=ycom, ycom_L_error=value("continuum", "ycom_L"), ycom_S_error=value("continuum", "ycom_S"),
-            ycom_dem_noise=np.nanmax([value("continuum", "ycom_L", "dem_noise"),
-                                       value("continuum", "ycom_S", "dem_noise")]),
+            ycom_dem_noise=worse_species(value("continuum", "ycom_L", "dem_noise"),
+                                         value("continuum", "ycom_S", "dem_noise")),
             ycom_seed_noise=seed["ycom_seed_noise"],
             f_L_profile_error=value("continuum", "f_L_profile"),
             f_L_dem_noise=value("continuum", "f_L_profile", "dem_noise"),
             f_L_seed_noise=seed["f_L_seed_noise"],
             v_x_profile_error=value("continuum", "v_x_profile"),
             v_x_seed_noise=seed["v_x_seed_noise"], seed_noise_from=seed["seed_noise_from"],
-            oneway_ycom_error=np.nanmax([value("continuum_oneway", "ycom_L"), value("continuum_oneway", "ycom_S")]),
+            oneway_ycom_error=worse_species(value("continuum_oneway", "ycom_L"), value("continuum_oneway", "ycom_S")),
             oneway_f_L_profile_error=value("continuum_oneway", "f_L_profile"),
             goal=("ycom_error <= 0.03" if role == "held_back" and size_ratios[scene] <= 2 else ""),
             goal_met=(bool(ycom <= GOAL_YCOM) if role == "held_back" and size_ratios[scene] <= 2 else None),
