@@ -76,6 +76,8 @@ def test_scene_gets_only_the_jobs_it_needs(tmp_path):
     ({"initial": "upside-down"}, "initial"),
     ({"layer_height": None}, "layer_height"),
     ({"output_every": 50}, "output_every"),
+    ({"size_ratio": 1.25}, "size_ratio"),  # g(f_L) beyond its table without params a0, a1
+    ({"params": {"b": -1.0}}, "params.b"),
 ])
 def test_invalid_scene_stops_before_any_job(tmp_path, changes, field):
     bad = scene_file(tmp_path, "bad-scene", **changes)

@@ -12,6 +12,7 @@ REPO = Path(workflow.basedir)
 # The jobs import continuum and lammps_inputs as installed (`pip install -e .`, README);
 # parsing the workflow needs only the scene loader, taken from this checkout.
 sys.path.insert(0, str(REPO))
+from continuum.parameters import parameters_for  # noqa: E402
 from continuum.scene import SceneError, load_scene  # noqa: E402
 
 validate(config, REPO / "workflow/schemas/config.schema.yaml")
@@ -42,6 +43,9 @@ def _load_scenes(patterns):
         try:
             scene = load_scene(path)  # clearest messages: the field and its allowed range
             validate(raw, SCENE_SCHEMA, set_default=False)
+            if scene.continuum is not None:
+                # closure parameters too (e.g. g(f_L) beyond its table), before any DEM runs
+                parameters_for(scene, warn=lambda message: None)
         except (WorkflowError, SceneError) as error:
             raise WorkflowError(f"invalid scene {path}: {error}")
         if scene.name in table:

@@ -21,6 +21,10 @@ import yaml
 
 ROOT = Path(__file__).resolve().parents[2] / "workflow" / "scenes" / "paper"
 LAYER_HEIGHT = {1.25: 24, 1.5: 24, 2.0: 28, 2.5: 32, 3.0: 36}
+# g(f_L) below the paper's table (r = 1.5 ... 3): linear in r between r = 1, where g = 1
+# exactly (a monodisperse material: a0 = a1 = 0), and the table's r = 1.5 (-0.06, -0.05).
+# Our interpolation, not a paper value.
+G_BELOW_TABLE = {1.25: {"a0": -0.03, "a1": -0.025}}
 CASES = (
     [(1.5, "lnb", f) for f in (0.25, 0.5, 0.75)]
     + [(1.5, initial, 0.5) for initial in ("snb", "mixed", "LSLS", "LSL")]
@@ -48,6 +52,7 @@ def scene(form: str, r: float, initial: str, f_large: float) -> dict:
         "t_end": spec["t_end"],
         "output_every": 2,
         "continuum": {"cells": 200},
+        **({"params": G_BELOW_TABLE[r]} if r in G_BELOW_TABLE else {}),
         "dem": {"box": spec["box"](r), "seed": 1},
     }
 

@@ -8,6 +8,7 @@ initial: lnb
 t_end: 6000
 output_every: 2
 continuum: {cells: 200}
+params: {a0: -0.03, a1: -0.025}
 dem:
   box: [20, 20]
   seed: 1

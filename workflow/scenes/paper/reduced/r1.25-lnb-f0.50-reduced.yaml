@@ -8,6 +8,7 @@ initial: lnb
 t_end: 1000
 output_every: 2
 continuum: {cells: 200}
+params: {a0: -0.03, a1: -0.025}
 dem:
   box: [10, 10]
   seed: 1
