@@ -10,6 +10,9 @@ rheology:
   - workflow/scenes/validation/rheology/*.yaml
 results: results
 dem_archive: results/validation/dem
+# Build from the committed DEM alone (hours of DEM are never started by surprise); a scene
+# without an archived run is left out and named. --config dem_archive_only=False runs them.
+dem_archive_only: true
 one_way: true
 figure_times: 5
 dem: {threads: 1, mpi: 1, mem_mb: 2000, runtime_min: 120}

@@ -48,7 +48,7 @@ properties:
     description: >
       folder (relative to the repository) of committed DEM runs; a scene whose complete run is
       archived there, for the same scene definition, reads it instead of running DEM.
-      `snakemake archive` adds the runs of this config that are not archived yet.
+      `snakemake archive` (with dem_archive_only false) adds the runs of this config that are not archived yet.
     type: [string, "null"]
     default: null
   dem_archive_only:
