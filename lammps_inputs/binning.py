@@ -39,7 +39,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from continuum.contract import DEM_PROFILE_COLUMNS, write_diffusion, write_profiles, write_timeseries
+from continuum.contract import (DEM_PROFILE_COLUMNS, DIFFUSION_COLUMNS, write_diffusion, write_profiles,
+                                write_timeseries)
 
 from .generate import PARTICLE_DENSITY, read_setup
 from .settings import DIFFUSION_LAGS
@@ -267,7 +268,7 @@ def vertical_msd(heights: np.ndarray, interval: float, lags, width: float) -> pd
         total = np.bincount(index, weights=squared[inside])
         for b in np.flatnonzero(count):
             rows.append({"y": (b + 0.5) * width, "tau": tau, "msd_y": total[b] / count[b], "count": int(count[b])})
-    return pd.DataFrame(rows, columns=["y", "tau", "msd_y", "count"])
+    return pd.DataFrame(rows, columns=list(DIFFUSION_COLUMNS))
 
 
 def diffusion_table(out_dir: str | Path) -> pd.DataFrame:

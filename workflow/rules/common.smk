@@ -181,12 +181,12 @@ def calibration_inputs(wildcards):
         "dem_timeseries": [dem_file(name, "timeseries.csv") for name in TRAINING_SCENES],
         "dem_runs": [dem_file(name, "run.json") for name in TRAINING_SCENES],
     }
-    if measured_closures():
+    if frozen_closure_names():
         files["rheology"] = f"{RESULTS}/validation/rheology_fit.csv"
     return files
 
 
-def measured_closures():
+def frozen_closure_names():
     """Closure constants the calibration freezes at their DEM-measured values (needs rheology)."""
     if not RHEOLOGY_SCENES:
         return []

@@ -35,7 +35,7 @@ rule calibrate:
     params:
         training=TRAINING_SCENES,
         fit=lambda wildcards: CALIBRATION.get("fit", ["c"]),
-        measured=lambda wildcards: measured_closures(),
+        measured=lambda wildcards: frozen_closure_names(),
         max_evaluations=lambda wildcards: CALIBRATION.get("max_evaluations", 60),
     log:
         f"{RESULTS}/validation/logs/calibrate.log",

@@ -26,6 +26,9 @@ if "snakemake" in globals():
     sys.path.insert(0, str(Path(snakemake.scriptdir).resolve()))
 import compare  # noqa: E402
 
+# The four DEM files of a pair, as the rule names its inputs (one list per key, pair order).
+PAIR_FILES = ("reference_profiles", "reference_timeseries", "replica_profiles", "replica_timeseries")
+
 
 def seed_noise(reference_profiles, reference_series, replica_profiles, replica_series) -> dict:
     """Per quantity: (one-run noise sigma_q = Delta_q / sqrt(2), Delta_q, the reference's
@@ -50,8 +53,7 @@ def noise_rows(reference: str, replica: str, found: dict | None, note: str = "")
 def main(pairs, files, missing, out_csv):
     rows = []
     for (replica, reference), paths in zip(pairs.items(), files):
-        found = seed_noise(*(pd.read_csv(paths[key]) for key in
-                             ("reference_profiles", "reference_timeseries", "replica_profiles", "replica_timeseries")))
+        found = seed_noise(*(pd.read_csv(paths[key]) for key in PAIR_FILES))
         logging.info("%s against %s: %s", replica, reference,
                      ", ".join(f"{q} {v[0]:.4g}" for q, v in found.items()))
         rows += noise_rows(reference, replica, found)
@@ -63,6 +65,5 @@ def main(pairs, files, missing, out_csv):
 
 if __name__ == "__main__":
     logging.basicConfig(filename=snakemake.log[0], level=logging.INFO)
-    keys = ("reference_profiles", "reference_timeseries", "replica_profiles", "replica_timeseries")
-    files = [{key: snakemake.input[key][i] for key in keys} for i in range(len(snakemake.params.pairs))]
+    files = [{key: snakemake.input[key][i] for key in PAIR_FILES} for i in range(len(snakemake.params.pairs))]
     main(snakemake.params.pairs, files, snakemake.params.missing, snakemake.output[0])
