@@ -202,6 +202,13 @@ def clear_stale_run(out: Path, fingerprint: dict) -> None:
             path.unlink()
 
 
+def neighbor_text(settings: DemSettings) -> str:
+    """Neighbour list of both stages; `multi` also needs per-species ghost cutoffs (comm mode multi)."""
+    if settings.neighbor == "multi":
+        return f"neighbor        {NEIGHBOR_SKIN} multi\ncomm_modify     mode multi vel yes"
+    return f"neighbor        {NEIGHBOR_SKIN} bin"
+
+
 def generate(scene: Scene, out_dir: str | Path) -> dict:
     """Write the inputs for the scene into out_dir; return the setup record (also dem_setup.json).
     Deterministic: the same scene gives the same files, so regenerating keeps a run resumable."""
@@ -215,7 +222,7 @@ def generate(scene: Scene, out_dir: str | Path) -> dict:
     bins = bin_layout(scene, settings, packing)
     groups = species_groups(scene)
     n_base = packing.count("B")
-    common = dict(scene_name=scene.name, dt=f"{schedule.dt:.12g}", skin=NEIGHBOR_SKIN,
+    common = dict(scene_name=scene.name, dt=f"{schedule.dt:.12g}", neighbor=neighbor_text(settings),
                   thermo_steps=schedule.thermo_every)
     group_lines = []
     if len(groups) == 2:

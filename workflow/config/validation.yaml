@@ -4,8 +4,10 @@ scenes:
   - workflow/scenes/validation/rheology/*.yaml
   - workflow/scenes/paper/reduced/*.yaml
   - workflow/scenes/validation/replica/*.yaml
+  - workflow/scenes/validation/steady/*.yaml
 replicas:  # second DEM seed of the training scene: the seed-to-seed DEM noise
   r1.5-lnb-f0.50-reduced-seed2: r1.5-lnb-f0.50-reduced
+  r3-lnb-f0.50-reduced-seed2: r3-lnb-f0.50-reduced
 rheology:
   - workflow/scenes/validation/rheology/*.yaml
 results: results
