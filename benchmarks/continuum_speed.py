@@ -41,7 +41,7 @@ sys.path.insert(0, str(ROOT))
 
 from continuum.integrator import BandedBDF  # noqa: E402
 from continuum.parameters import parameters_for  # noqa: E402
-from continuum.scene import load_scene  # noqa: E402
+from chute_core.scene import load_scene  # noqa: E402
 from continuum.solver import build_model, numerics_for, output_times  # noqa: E402
 
 OUT = ROOT / "results" / "benchmarks"

@@ -31,7 +31,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from continuum.scene import load_scene
+from chute_core.scene import load_scene
 from lammps_inputs import generate, run_scene
 from lammps_inputs.runner import LOGS, loop_totals
 

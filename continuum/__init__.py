@@ -7,7 +7,7 @@ See continuum/README.md for the equations, parameters and numerics.
 """
 from .integrator import IntegrationError
 from .parameters import KNOWN_NAMES, Parameters
-from .scene import Scene, SceneError, load_scene
+from chute_core.scene import Scene, SceneError, load_scene
 from .solver import Solution, run_scene, solve
 
 __all__ = ["IntegrationError", "KNOWN_NAMES", "Parameters", "Scene", "SceneError", "Solution",

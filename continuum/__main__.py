@@ -5,7 +5,7 @@ import argparse
 import sys
 import time
 
-from .scene import SceneError, load_scene
+from chute_core.scene import SceneError, load_scene
 from .solver import run_scene
 
 DESCRIPTION = """\

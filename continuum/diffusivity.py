@@ -9,10 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-
-def mixture_diameter(f_large, size_ratio: float):
-    """d_mix = f_L r + (1 - f_L) (small diameter 1)."""
-    return 1.0 + (size_ratio - 1.0) * f_large
+from chute_core.species import mixture_diameter
 
 
 def diffusivity(gammadot, f_large, size_ratio: float, b: float):

@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .segregation_velocity import RHO_P
+from chute_core.species import RHO_P
 
 
 @dataclass(frozen=True)

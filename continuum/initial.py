@@ -26,7 +26,7 @@ import pandas as pd
 
 from .dilatancy import g_of_f
 from .parameters import Parameters
-from .scene import Scene, SceneError
+from chute_core.scene import Scene, SceneError
 
 PROFILE_SAMPLES = 20_000
 

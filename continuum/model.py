@@ -31,12 +31,14 @@ from typing import Callable
 
 import numpy as np
 
-from .diffusivity import diffusivity, mixture_diameter
+from chute_core.species import RHO_P, mixture_diameter
+
+from .diffusivity import diffusivity
 from .dilatancy import g_of_f, solids_fraction
 from .friction import mu_of_I
 from .grid import MassGrid
 from .parameters import Parameters
-from .segregation_velocity import RHO_P, mobility
+from .segregation_velocity import mobility
 
 FD_STEP = 1e-7  # relative finite-difference step of the Jacobian (about sqrt(machine eps))
 

@@ -28,7 +28,7 @@ import math
 from dataclasses import asdict, dataclass, fields, replace
 
 from .dilatancy import g_coefficients
-from .scene import Scene, SceneError
+from chute_core.scene import Scene, SceneError
 
 
 @dataclass(frozen=True)

@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from .scene import Scene, SceneError
+from chute_core.scene import Scene, SceneError
 
 
 class PrescribedVelocity:

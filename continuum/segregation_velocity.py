@@ -14,10 +14,10 @@ from __future__ import annotations
 
 import math
 
+from chute_core.species import RHO_P
+
 from .drag import drag_coefficient
 from .parameters import Parameters
-
-RHO_P = 6.0 / math.pi  # particle density: small sphere of diameter 1 has mass 1
 
 
 def buoyancy_ratio(phi, size_ratio: float, p: Parameters):

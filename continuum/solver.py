@@ -23,14 +23,14 @@ import numpy as np
 import pandas as pd
 from scipy import sparse
 
-from .contract import write_profiles, write_run_json, write_timeseries
+from chute_core.contract import write_profiles, write_run_json, write_timeseries
 from .grid import MassGrid
 from .initial import initial_state
 from .integrator import BandedBDF, IntegrationError
 from .model import ChuteModel, Numerics
 from .parameters import Parameters, parameters_for
 from .prescribed import PrescribedVelocity
-from .scene import Scene, SceneError, load_scene
+from chute_core.scene import Scene, SceneError, load_scene
 
 AVERAGE_WINDOW = 2.0     # time units, as DEM's fix ave/chunk windows and the paper
 AVERAGE_SNAPSHOTS = 20

@@ -5,7 +5,7 @@ import argparse
 import signal
 import sys
 
-from continuum.scene import SceneError, load_scene
+from chute_core.scene import SceneError, load_scene
 
 from .binning import BinningError, write_contract
 from .generate import generate

@@ -39,10 +39,11 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from continuum.contract import (DEM_PROFILE_COLUMNS, DIFFUSION_COLUMNS, write_diffusion, write_profiles,
+from chute_core.layer import free_surface_index
+from chute_core.contract import (DEM_PROFILE_COLUMNS, DIFFUSION_COLUMNS, write_diffusion, write_profiles,
                                 write_timeseries)
 
-from .generate import PARTICLE_DENSITY, read_setup
+from .generate import read_setup
 from .settings import DIFFUSION_LAGS
 
 SUBSAMPLES = 16  # centre positions per bin used to average the sphere-slice kernel
@@ -109,16 +110,6 @@ def spreading_matrix(n_bins: int, width: float, diameter: float) -> np.ndarray:
     return share.reshape(n_bins, n_bins, SUBSAMPLES).mean(axis=2)
 
 
-def free_surface_index(phi: np.ndarray) -> int:
-    """Index of the first bin above the free surface (phi < half its bulk value)."""
-    if not np.any(phi > 0):
-        return 0
-    bulk = float(np.median(phi[phi > 0.5 * phi.max()]))
-    peak = int(np.argmax(phi))
-    above = np.flatnonzero(phi[peak:] < 0.5 * bulk)
-    return peak + int(above[0]) if above.size else len(phi)
-
-
 def window_profile(values: np.ndarray, setup: dict, spread: dict[str, np.ndarray]) -> pd.DataFrame:
     """Profiles of one window from its (n_bins, columns) per-bin sums."""
     columns = setup["bins"]["columns"]
@@ -127,7 +118,7 @@ def window_profile(values: np.ndarray, setup: dict, spread: dict[str, np.ndarray
     bin_volume = lx * ly * width
     raw = {name: values[:, k] for k, name in enumerate(columns)}
     kinds = list(setup["species"])
-    mass_all = sum(PARTICLE_DENSITY * raw[f"volume_{k}"] for k in kinds)
+    mass_all = sum(RHO_P * raw[f"volume_{k}"] for k in kinds)
     momentum_all = sum(raw[f"momentum_x_{k}"] for k in kinds)
     streaming_v = np.divide(momentum_all, mass_all, out=np.zeros_like(mass_all), where=mass_all > 0)
     volume = {}
@@ -147,7 +138,7 @@ def window_profile(values: np.ndarray, setup: dict, spread: dict[str, np.ndarray
     solid = sum(volume.values())
     with np.errstate(invalid="ignore", divide="ignore"):
         phi = solid / bin_volume
-        v_x = momentum / (PARTICLE_DENSITY * solid)
+        v_x = momentum / (RHO_P * solid)
         pressure = -trace / (3.0 * bin_volume)
         sigma_yy = -normal_yy / bin_volume
         if "L" in kinds and "S" in kinds:
@@ -159,7 +150,7 @@ def window_profile(values: np.ndarray, setup: dict, spread: dict[str, np.ndarray
         d_large = setup["species"].get("L", {}).get("diameter", 1.0)
         d_mix = np.where(np.isfinite(f_large), (1.0 - f_large) * 1.0 + f_large * d_large,
                          setup["species"][kinds[0]]["diameter"])
-        inertial = np.abs(gammadot) * d_mix / np.sqrt(pressure / PARTICLE_DENSITY)
+        inertial = np.abs(gammadot) * d_mix / np.sqrt(pressure / RHO_P)
     frame = pd.DataFrame({"y": y, "f_L": f_large, "v_x": v_x, "phi": phi, "P": pressure,
                           "tau": np.abs(shear) / bin_volume, "I": inertial, "gammadot": gammadot,
                           "sigma_yy": sigma_yy})

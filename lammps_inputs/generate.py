@@ -20,18 +20,18 @@ from dataclasses import dataclass
 from pathlib import Path
 from string import Template
 
-from continuum.scene import Scene
+from chute_core.scene import Scene
+from chute_core.species import RHO_P, species_diameters
 
 from .packing import Packing, build_packing
 from .settings import (AVERAGING_WINDOW, DIFFUSION_INTERVAL, SAMPLE_INTERVAL, DemSettings, default_t_settle,
-                       hooke_damping, lightest_reduced_mass, load_dem_settings, species_diameters)
+                       hooke_damping, lightest_reduced_mass, load_dem_settings)
 
 TEMPLATES = Path(__file__).with_name("templates")
 SETUP_FILE = "dem_setup.json"
 INPUT_FILES = ("chute.data", "in.contact", "in.settle", "in.chute")
 RUN_OUTPUTS = ("*.restart", "log.*.lammps", "profiles.chunk", "timeseries.dat", "snapshot.*.dump",
                "diffusion.dump", "profiles.csv", "timeseries.csv", "diffusion.csv", "run.json", "costs.json")
-PARTICLE_DENSITY = 6.0 / math.pi  # small sphere mass 1
 NEIGHBOR_SKIN = 0.2
 
 
@@ -99,7 +99,7 @@ def data_file_text(scene: Scene, packing: Packing) -> str:
              f"-0.5 {packing.top_z + 1.0:.10g} zlo zhi", "", "Atoms # sphere", ""]
     for index, (kind, diameter, (x, y, z)) in enumerate(
             zip(packing.species, packing.diameter, packing.position), start=1):
-        lines.append(f"{index} {types[kind]} {diameter:.10g} {PARTICLE_DENSITY:.10g} {x:.10g} {y:.10g} {z:.10g}")
+        lines.append(f"{index} {types[kind]} {diameter:.10g} {RHO_P:.10g} {x:.10g} {y:.10g} {z:.10g}")
     return "\n".join(lines) + "\n"
 
 

@@ -23,9 +23,11 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.spatial import cKDTree
 
-from continuum.scene import Scene, SceneError
+from chute_core.scene import Scene, SceneError
 
-from .settings import DemSettings, species_diameters
+from chute_core.species import species_diameters
+
+from .settings import DemSettings
 
 LATTICE_CLEARANCE = 1.05
 CARPET_COVERAGE = 0.82  # projected area fraction of the base carpet (random jammed discs: about 0.84)

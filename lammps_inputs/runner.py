@@ -21,8 +21,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable
 
-from continuum.contract import write_run_json
-from continuum.scene import Scene, load_scene
+from chute_core.contract import write_run_json
+from chute_core.scene import Scene, load_scene
 
 from .binning import bin_outputs, slip, write_contract
 from .generate import INPUT_FILES, SETUP_FILE, generate, read_setup, scene_fingerprint

@@ -2,7 +2,7 @@
 
 Every field is checked before any geometry is built or LAMMPS is started; an
 invalid value raises SceneError naming the scene, the field `dem.<key>` and the
-allowed range (the same style as continuum.scene).
+allowed range (the same style as chute_core.scene).
 """
 from __future__ import annotations
 
@@ -10,7 +10,8 @@ import math
 from dataclasses import asdict, dataclass
 from typing import Any, Mapping
 
-from continuum.scene import Scene, SceneError
+from chute_core.scene import Scene, SceneError
+from chute_core.species import species_diameters
 
 CONTACT_MODELS = ("granular", "hooke_history")
 # Neighbour-list styles: `multi` bins each species by its own cutoff, faster where r is large
@@ -73,15 +74,6 @@ def restitution_of_pair(kn: float, gamma_n: float, reduced_mass: float) -> float
     """Restitution a gran/hooke/history pair of reduced mass m_eff gets from one gamma_n."""
     omega_sq = kn / reduced_mass - gamma_n ** 2 / 4.0
     return math.exp(-gamma_n * math.pi / (2.0 * math.sqrt(omega_sq)))
-
-
-def species_diameters(scene: Scene) -> dict[str, float]:
-    """Flowing species present in the scene: 'S' (d = 1) and/or 'L' (d = r)."""
-    if scene.size_ratio == 1.0 or scene.f_large == 0.0:
-        return {"S": 1.0}
-    if scene.f_large == 1.0:
-        return {"L": scene.size_ratio}
-    return {"S": 1.0, "L": scene.size_ratio}
 
 
 def default_size_spread(scene: Scene) -> float:

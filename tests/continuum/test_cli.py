@@ -7,7 +7,7 @@ import pandas as pd
 import yaml
 
 from continuum.__main__ import main
-from continuum.contract import PROFILE_COLUMNS, TIMESERIES_COLUMNS
+from chute_core.contract import PROFILE_COLUMNS, TIMESERIES_COLUMNS
 
 
 def test_cli_writes_contract_files(scene_factory, tmp_path, capsys):

@@ -5,7 +5,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from continuum.parameters import parameters_for
-from continuum.scene import load_scene
+from chute_core.scene import load_scene
 from continuum.solver import build_model, numerics_for
 from continuum.integrator import BandedBDF
 

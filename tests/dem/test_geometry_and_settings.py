@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 import yaml
 
-from continuum.scene import SceneError, load_scene
+from chute_core.scene import SceneError, load_scene
 from lammps_inputs import generate, load_dem_settings, run_scene
 from lammps_inputs.binning import (height_series, read_dump_heights, spreading_matrix, sphere_fraction_below,
                                    vertical_msd)
@@ -23,7 +23,7 @@ from .conftest import tiny_scene
     ("box", [3.9, 20]), ("box", "big"), ("seed", -1), ("contact", "hertz"), ("dt", 0.01),
     ("dt", 0.00015), ("restart_every", 3), ("bin_width", 0), ("base_jitter", 2), ("wall", True),
     ("diagnostics", "yes"), ("restitution", 1.5), ("diffusion_from", -1), ("diffusion_from", 39),
-    ("diffusion_from", "late"),
+    ("diffusion_from", "late"), ("neighbor", "nsq"),
 ])
 def test_invalid_dem_field_fails_before_lammps_naming_the_field(tmp_path, field, value):
     scene = tiny_scene(dem={field: value})
@@ -174,3 +174,13 @@ def test_generate_cli_writes_the_inputs_and_nothing_else(tmp_path):
     done = subprocess.run([sys.executable, "-m", "lammps_inputs", "run", str(bad), "--out", str(tmp_path / "x")],
                           capture_output=True, text=True)
     assert done.returncode == 1 and "dem.bin_width" in done.stderr and not (tmp_path / "x").exists()
+
+
+def test_neighbor_multi_only_on_request_in_both_stages(tmp_path):
+    default = generate(load_scene(tiny_scene()), tmp_path / "bin")
+    multi = generate(load_scene(tiny_scene(dem={"neighbor": "multi"})), tmp_path / "multi")
+    assert default["settings"]["neighbor"] == "bin" and multi["settings"]["neighbor"] == "multi"
+    for stage in ("in.settle", "in.chute"):
+        bin_text, multi_text = ((tmp_path / d / stage).read_text() for d in ("bin", "multi"))
+        assert "neighbor        0.2 bin" in bin_text and "mode multi" not in bin_text
+        assert "neighbor        0.2 multi" in multi_text and "comm_modify     mode multi vel yes" in multi_text

@@ -13,7 +13,7 @@ import pandas as pd
 import pytest
 import yaml
 
-from continuum.scene import load_scene
+from chute_core.scene import load_scene
 from lammps_inputs import generate, load_lammps, run_scene
 from lammps_inputs.binning import read_dump_heights
 from lammps_inputs.generate import read_setup

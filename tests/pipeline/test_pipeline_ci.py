@@ -7,7 +7,7 @@ import pandas as pd
 import pytest
 import yaml
 
-from continuum.contract import DEM_PROFILE_COLUMNS, PROFILE_COLUMNS, TIMESERIES_COLUMNS
+from chute_core.contract import DEM_PROFILE_COLUMNS, PROFILE_COLUMNS, TIMESERIES_COLUMNS
 from tests.helpers import REPO, run_snakemake
 
 pytestmark = [pytest.mark.pipeline, pytest.mark.lammps]

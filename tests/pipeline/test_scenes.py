@@ -5,7 +5,7 @@ import pytest
 import yaml
 from snakemake.utils import validate
 
-from continuum.scene import load_scene
+from chute_core.scene import load_scene
 from tests.helpers import REPO
 
 SCENE_FILES = sorted((REPO / "workflow/scenes").rglob("*.yaml"))

@@ -13,7 +13,7 @@ REPO = Path(workflow.basedir)
 # parsing the workflow needs only the scene loader, taken from this checkout.
 sys.path.insert(0, str(REPO))
 from continuum.parameters import parameters_for  # noqa: E402
-from continuum.scene import SceneError, load_scene  # noqa: E402
+from chute_core.scene import SceneError, load_scene  # noqa: E402
 
 validate(config, REPO / "workflow/schemas/config.schema.yaml")
 RESULTS = config["results"]

@@ -1,7 +1,7 @@
 $schema: "https://json-schema.org/draft/2020-12/schema"
 description: >
   One scene (SPEC "Scene files"). The fixed keys are checked here before any job starts;
-  continuum.scene.load_scene checks the same ranges again for users of the packages, and
+  chute_core.scene.load_scene checks the same ranges again for users of the packages, and
   the solver and DEM runner check their own sections (params, continuum, dem).
 type: object
 properties:

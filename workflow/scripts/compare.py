@@ -26,6 +26,8 @@ import numpy as np
 import pandas as pd
 import yaml
 
+import chute_core.layer
+
 MODELS = ("continuum", "continuum_oneway")
 QUANTITIES = ("f_L_profile", "v_x_profile", "ycom_L", "ycom_S", "v_avg")
 
@@ -75,9 +77,7 @@ def model_in_dem_coordinates(frame: pd.DataFrame, offset: float, columns) -> pd.
 
 def layer_height(dem_profiles: pd.DataFrame) -> float:
     """DEM layer height: top of the highest bin with phi data, averaged over time."""
-    tops = dem_profiles.dropna(subset=["phi"]).groupby("t")["y"].max()
-    bin_width = np.median(np.diff(np.sort(dem_profiles["y"].unique())))
-    return float(tops.mean() + 0.5 * bin_width)
+    return chute_core.layer.layer_height(dem_profiles["t"], dem_profiles["y"], dem_profiles["phi"])
 
 
 def model_on_dem_grid(model: pd.DataFrame, dem: pd.DataFrame, column: str):

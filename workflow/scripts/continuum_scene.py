@@ -33,7 +33,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 import compare  # noqa: E402
 from continuum.dilatancy import g_of_f  # noqa: E402
 from continuum.parameters import parameters_for  # noqa: E402
-from continuum.scene import load_scene  # noqa: E402
+from chute_core.scene import load_scene  # noqa: E402
 
 FIT_TIME = 2.0
 

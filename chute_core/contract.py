@@ -16,9 +16,10 @@ from __future__ import annotations
 import json
 import os
 from pathlib import Path
-from typing import Any, Mapping
+from typing import TYPE_CHECKING, Any, Mapping
 
-import pandas as pd
+if TYPE_CHECKING:  # the writers take DataFrames but never need pandas imported themselves
+    import pandas as pd
 
 PROFILE_COLUMNS = ("source", "t", "y", "f_L", "v_x", "phi", "P", "tau", "I", "gammadot")
 TIMESERIES_COLUMNS = ("source", "t", "ycom_L", "ycom_S", "v_avg")
