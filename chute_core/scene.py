@@ -1,23 +1,11 @@
 """Scene: one case of the chute problem, read from YAML or a dict and validated.
 
-A scene is the public interface shared by the continuum solver, the DEM runner
-and the pipeline (see SPEC "Scene files"). The fixed keys are
-
-    name          unique identifier, used in paths          [A-Za-z0-9._-]+
-    size_ratio    r = d_L / d_S                              1 <= r <= 10 (1: monodisperse)
-    f_large       f_L^T, large volume among all solids       0 <= f_L^T <= 1
-    angle_deg     chute inclination theta, degrees           0 < theta < 90
-    layer_height  settled layer height h, small diameters    h > 0
-    initial       lnb | snb | mixed | list/str of L,S layers (bottom first)
-                  | {sigmoid: {...}} | {profile_csv: PATH}
-    t_end         end time, (d/g)^1/2                         t_end > 0
-    output_every  output interval                            0 < dt_out <= t_end
-    params        overrides of closure parameters (optional; checked by the model)
-    continuum     present: run the model on this scene (mapping of numerics)
-    dem           present: run DEM on this scene (mapping of DEM settings)
-
-Every check runs before any expensive work and raises SceneError naming the
-field and the allowed range. Other keys are kept and passed through.
+A scene is the interface shared by the continuum solver, the DEM runner and the pipeline.
+Its fields, their types, ranges, defaults and meanings are one table (``chute_core.fields``,
+rendered as docs/scene_reference.md). ``load_scene`` checks the top level against it, parses
+``initial`` and keeps the three sections (``params``, ``continuum``, ``dem``) for the engines,
+each of which checks its own section against the same table before any expensive work.
+Every failure is a SceneError naming the scene (or file), the field and the allowed range.
 """
 from __future__ import annotations
 
@@ -27,15 +15,12 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Mapping
 
-import yaml
+from .errors import SceneError
+from .fields import check_section, section_fields
+from .yamlfile import load_yaml
 
 ARRANGEMENTS = ("lnb", "snb", "mixed")
 NAME_PATTERN = re.compile(r"^[A-Za-z0-9._-]+$")
-MAX_SIZE_RATIO = 10.0
-
-
-class SceneError(ValueError):
-    """An invalid scene; the message names the scene, the field and the allowed range."""
 
 
 @dataclass(frozen=True)
@@ -71,7 +56,6 @@ class Scene:
     params: Mapping[str, Any] = field(default_factory=dict)
     continuum: Mapping[str, Any] | None = None
     dem: Mapping[str, Any] | None = None
-    extra: Mapping[str, Any] = field(default_factory=dict)
     source: Path | None = None
 
     @property
@@ -87,21 +71,6 @@ class Scene:
 
 def _fail(scene_name: str, field_name: str, message: str) -> SceneError:
     return SceneError(f"scene '{scene_name}': field '{field_name}' {message}")
-
-
-def _number(raw: Mapping[str, Any], scene_name: str, key: str, low: float, high: float,
-            low_open: bool, high_open: bool, allowed: str) -> float:
-    if key not in raw:
-        raise _fail(scene_name, key, f"is missing (allowed: {allowed})")
-    value = raw[key]
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise _fail(scene_name, key, f"must be a number, got {value!r} (allowed: {allowed})")
-    value = float(value)
-    below = value <= low if low_open else value < low
-    above = value >= high if high_open else value > high
-    if not math.isfinite(value) or below or above:
-        raise _fail(scene_name, key, f"= {value!r} is out of range (allowed: {allowed})")
-    return value
 
 
 def _initial(value: Any, scene_name: str, base_dir: Path | None) -> Initial:
@@ -122,6 +91,9 @@ def _initial(value: Any, scene_name: str, base_dir: Path | None) -> Initial:
         keys = {"y0", "width", "f_bottom", "f_top"}
         if not isinstance(sig, Mapping) or set(sig) != keys:
             raise _fail(scene_name, "initial.sigmoid", f"needs exactly the keys {sorted(keys)}")
+        for k, v in sig.items():
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+                raise _fail(scene_name, f"initial.sigmoid.{k}", f"must be a finite number, got {v!r}")
         sig = {k: float(v) for k, v in sig.items()}
         if not sig["width"] > 0:
             raise _fail(scene_name, "initial.sigmoid.width", f"= {sig['width']} must be > 0")
@@ -139,19 +111,15 @@ def _initial(value: Any, scene_name: str, base_dir: Path | None) -> Initial:
     raise _fail(scene_name, "initial", f"= {value!r} is not a known arrangement (allowed: {allowed})")
 
 
-def _section(raw: Mapping[str, Any], scene_name: str, key: str) -> Mapping[str, Any] | None:
-    if key not in raw:
-        return None
-    value = raw[key]
-    if value is None:
-        return {}
-    if not isinstance(value, Mapping):
-        raise _fail(scene_name, key, f"must be a mapping, got {value!r}")
-    return dict(value)
-
-
-FIXED_KEYS = ("name", "size_ratio", "f_large", "angle_deg", "layer_height", "initial", "t_end",
-              "output_every", "params", "continuum", "dem")
+def _check_layers_hold_both_species(initial: Initial, f_large: float, size_ratio: float, name: str) -> None:
+    """A layer list must have somewhere to put each species the composition asks for."""
+    if initial.kind != "layers" or size_ratio == 1.0:
+        return
+    for kind, needed in (("L", f_large > 0.0), ("S", f_large < 1.0)):
+        if needed and kind not in initial.layers:
+            raise _fail(name, "initial", f"= {list(initial.layers)!r} has no {kind} layer, but f_large = "
+                        f"{f_large:g} asks for {'large' if kind == 'L' else 'small'} spheres (allowed: a "
+                        "layer list holding L and S wherever 0 < f_large < 1)")
 
 
 def load_scene(source: str | Path | Mapping[str, Any]) -> Scene:
@@ -164,31 +132,33 @@ def load_scene(source: str | Path | Mapping[str, Any]) -> Scene:
         path = Path(source)
         if not path.is_file():
             raise SceneError(f"scene file {str(path)!r} does not exist")
-        raw = yaml.safe_load(path.read_text())
+        raw = load_yaml(path)
         base_dir = path.parent
         if not isinstance(raw, Mapping):
-            raise SceneError(f"scene file {str(path)!r} must hold a mapping of scene keys")
+            raise SceneError(f"scene file {str(path)!r} must hold a mapping of scene keys, got {raw!r}")
 
     name = raw.get("name")
     if not isinstance(name, str) or not NAME_PATTERN.match(name):
         raise _fail(str(name), "name", f"= {name!r} must be a non-empty string of letters, digits, "
                     "'.', '_' or '-' (it is used in paths)")
-    size_ratio = _number(raw, name, "size_ratio", 1.0, MAX_SIZE_RATIO, False, False,
-                         f"1 <= size_ratio <= {MAX_SIZE_RATIO:g}; d_L / d_S, 1 means monodisperse")
-    f_large = _number(raw, name, "f_large", 0.0, 1.0, False, False, "0 <= f_large <= 1")
-    angle = _number(raw, name, "angle_deg", 0.0, 90.0, True, True, "0 < angle_deg < 90")
-    height = _number(raw, name, "layer_height", 0.0, math.inf, True, True,
-                     "layer_height > 0, in small diameters")
-    t_end = _number(raw, name, "t_end", 0.0, math.inf, True, True, "t_end > 0")
-    output_every = _number(raw, name, "output_every", 0.0, t_end, True, False,
-                           f"0 < output_every <= t_end = {t_end:g}")
-    if "initial" not in raw:
-        raise _fail(name, "initial", "is missing (allowed: lnb | snb | mixed | layer list | sigmoid | profile_csv)")
+    values = check_section(raw, "", name)
+    for section in ("params", "continuum", "dem"):
+        if section in values:  # each engine adds the rules that depend on other fields
+            values[section] = check_section(values[section], section, name)
+    for key, spec in section_fields("").items():
+        if spec.default == "required" and key not in values:
+            raise _fail(name, key, f"is missing (allowed: {spec.allowed})")
+    t_end, output_every = float(values["t_end"]), float(values["output_every"])
     initial = _initial(raw["initial"], name, base_dir)
-    params = _section(raw, name, "params") or {}
+    _check_layers_hold_both_species(initial, float(values["f_large"]), float(values["size_ratio"]), name)
+    if output_every > t_end:
+        raise _fail(name, "output_every", f"= {output_every!r} is out of range (allowed: 0 < output_every "
+                    f"<= t_end = {t_end:g})")
     return Scene(
-        name=name, size_ratio=size_ratio, f_large=f_large, angle_deg=angle, layer_height=height,
-        initial=initial, t_end=t_end, output_every=output_every, params=params,
-        continuum=_section(raw, name, "continuum"), dem=_section(raw, name, "dem"),
-        extra={k: v for k, v in raw.items() if k not in FIXED_KEYS}, source=path,
+        name=name, size_ratio=float(values["size_ratio"]), f_large=float(values["f_large"]),
+        angle_deg=float(values["angle_deg"]), layer_height=float(values["layer_height"]),
+        initial=initial, t_end=t_end, output_every=output_every,
+        params=values.get("params", {}),
+        continuum=values.get("continuum") if "continuum" in raw else None,
+        dem=values.get("dem") if "dem" in raw else None, source=path,
     )

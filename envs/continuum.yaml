@@ -11,3 +11,5 @@ dependencies:
       - pandas==3.1.2
       - matplotlib==3.11.2
       - PyYAML==6.0.4
+      # this project itself (chute_core, chute_workflow, continuum), from the repository root
+      - -e ..

@@ -11,3 +11,5 @@ dependencies:
       - pandas==3.1.2
       - PyYAML==6.0.4
       - lammps[mpi]==2025.7.22.4.0
+      # this project itself (chute_core, lammps_inputs), from the repository root
+      - -e ..

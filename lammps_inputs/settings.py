@@ -10,13 +10,13 @@ import math
 from dataclasses import asdict, dataclass
 from typing import Any, Mapping
 
+from chute_core.fields import check_section, static_default
 from chute_core.scene import Scene, SceneError
 from chute_core.species import species_diameters
 
-CONTACT_MODELS = ("granular", "hooke_history")
-# Neighbour-list styles: `multi` bins each species by its own cutoff, faster where r is large
-# (an r = 3 chute ran 1.17x faster than with `bin` on this project's machine).
-NEIGHBOR_STYLES = ("bin", "multi")
+# A layer above this many spheres is refused before any geometry is built: about 1 GB of
+# LAMMPS memory and, at ~5 M atom-steps/s per core, over two days per 1000 time units on 16 cores.
+MAX_SPHERES = 2_000_000
 # Sampling interval of the binning fixes: 20 samples per 2-time-unit window, as the paper averages.
 SAMPLE_INTERVAL = 0.1
 AVERAGING_WINDOW = 2.0
@@ -93,18 +93,6 @@ def _fail(scene: Scene, key: str, message: str) -> SceneError:
     return SceneError(f"scene '{scene.name}': field 'dem.{key}' {message}")
 
 
-def _number(scene: Scene, raw: Mapping[str, Any], key: str, default: float | None,
-            ok, allowed: str) -> float | None:
-    value = raw.get(key, default)
-    if value is None:
-        return None
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-        raise _fail(scene, key, f"must be a number, got {value!r} (allowed: {allowed})")
-    if not ok(float(value)):
-        raise _fail(scene, key, f"= {value!r} is out of range (allowed: {allowed})")
-    return float(value)
-
-
 def _is_multiple(value: float, unit: float) -> bool:
     ratio = value / unit
     return abs(ratio - round(ratio)) < 1e-6 * max(1.0, ratio) and round(ratio) >= 1
@@ -116,48 +104,37 @@ def default_t_settle(fall_height: float) -> float:
 
 
 def load_dem_settings(scene: Scene) -> DemSettings:
-    """Validate scene.dem (a mapping, possibly empty) into DemSettings; raises SceneError."""
+    """Validate scene.dem (a mapping, possibly empty) into DemSettings; raises SceneError.
+
+    Types, static ranges and unknown keys come from the field table (chute_core.fields); the
+    rules that depend on other fields (box against d_L, dt against the contact time, intervals
+    as whole multiples) are checked here, and the layer's sphere count is bounded before any
+    geometry is built."""
     if scene.dem is None:
         raise SceneError(f"scene '{scene.name}': field 'dem' is missing, so the scene asks for no DEM run")
-    raw = dict(scene.dem)
-    known = set(DemSettings.__dataclass_fields__)
-    unknown = sorted(set(raw) - known)
-    if unknown:
-        raise _fail(scene, unknown[0], f"is not a DEM setting (allowed keys: {', '.join(sorted(known))})")
-    d_max = max(species_diameters(scene).values())
+    raw = check_section(scene.dem, "dem", scene.name)
 
-    box = raw.get("box", [20, 20])
-    if (not isinstance(box, (list, tuple)) or len(box) != 2
-            or any(isinstance(v, bool) or not isinstance(v, (int, float)) for v in box)):
-        raise _fail(scene, "box", f"= {box!r} must be [Lx, Ly], two numbers in small diameters")
+    def value(key: str, default=None):
+        return raw.get(key, static_default(f"dem.{key}") if default is None else default)
+
+    d_max = max(species_diameters(scene).values())
+    box = value("box")
     if min(box) < 2.0 * d_max:  # smaller, a sphere would touch its own periodic image's neighbours
         raise _fail(scene, "box", f"= {list(box)!r} is out of range (allowed: Lx, Ly >= 2 d_L = {2 * d_max:g})")
-
-    seed = raw.get("seed", 12345)
-    if isinstance(seed, bool) or not isinstance(seed, int) or not 1 <= seed < 2 ** 31:
-        raise _fail(scene, "seed", f"= {seed!r} is out of range (allowed: integer 1 <= seed < 2^31)")
-    contact = raw.get("contact", "granular")
-    if contact not in CONTACT_MODELS:
-        raise _fail(scene, "contact", f"= {contact!r} is not known (allowed: {' | '.join(CONTACT_MODELS)})")
-    neighbor = raw.get("neighbor", "bin")
-    if neighbor not in NEIGHBOR_STYLES:
-        raise _fail(scene, "neighbor", f"= {neighbor!r} is not known (allowed: {' | '.join(NEIGHBOR_STYLES)})")
-    diagnostics = raw.get("diagnostics", True)
-    if not isinstance(diagnostics, bool):
-        raise _fail(scene, "diagnostics", f"= {diagnostics!r} must be true or false")
-
-    kn = _number(scene, raw, "kn", 2e5, lambda v: v > 0, "kn > 0, in m g / d")
-    kt_ratio = _number(scene, raw, "kt_ratio", 2.0 / 7.0, lambda v: 0 < v <= 1, "0 < kt_ratio <= 1")
-    friction = _number(scene, raw, "friction", 0.5, lambda v: v >= 0, "friction >= 0")
-    restitution = _number(scene, raw, "restitution", 0.88, lambda v: 0 < v < 1, "0 < restitution < 1")
-    tangential_damping = _number(scene, raw, "tangential_damping", 0.5, lambda v: 0 <= v <= 1,
-                                 "0 <= tangential_damping <= 1, as a fraction of the normal damping")
-    size_spread = _number(scene, raw, "size_spread", default_size_spread(scene), lambda v: 0 <= v <= 0.3,
-                          "0 <= size_spread <= 0.3: diameters uniform in d (1 -+ size_spread)")
+    packing_fraction = value("packing_fraction")
+    spheres = estimated_spheres(scene, box, packing_fraction)
+    if spheres > MAX_SPHERES:
+        raise _fail(scene, "box", f"= {list(box)!r} with layer_height {scene.layer_height:g} holds about "
+                    f"{spheres:.3g} spheres, above the limit of {MAX_SPHERES:.0e} (memory and days of CPU; "
+                    "allowed: a box and layer of at most that many spheres)")
+    kn, restitution = value("kn"), value("restitution")
+    size_spread = value("size_spread", default_size_spread(scene))
     t_c = contact_time(kn, restitution, lightest_reduced_mass(scene, size_spread))
     auto_dt = SAMPLE_INTERVAL / math.ceil(SAMPLE_INTERVAL / (t_c / STEPS_PER_CONTACT))
-    dt = _number(scene, raw, "dt", auto_dt, lambda v: 0 < v <= t_c / 10,
-                 f"0 < dt <= t_c / 10 = {t_c / 10:.3g} (contact time t_c = {t_c:.3g})")
+    dt = value("dt", auto_dt)
+    if dt > t_c / 10:
+        raise _fail(scene, "dt", f"= {dt!r} is out of range (allowed: 0 < dt <= t_c / 10 = {t_c / 10:.3g}, "
+                    f"contact time t_c = {t_c:.3g})")
     if not _is_multiple(SAMPLE_INTERVAL, dt):
         raise _fail(scene, "dt", f"= {dt!r}: {SAMPLE_INTERVAL} / dt must be an integer (sampling interval)")
 
@@ -168,39 +145,48 @@ def load_dem_settings(scene: Scene) -> DemSettings:
     if not _is_multiple(window, SAMPLE_INTERVAL):
         raise SceneError(f"scene '{scene.name}': field 'output_every' gives an averaging window {window} "
                          f"that is not a multiple of {SAMPLE_INTERVAL}")
-    t_settle = _number(scene, raw, "t_settle", None, lambda v: v > 0, "t_settle > 0 (default: from the fall height)")
     default_restart = min(scene.t_end, scene.output_every * math.ceil(20.0 / scene.output_every))
-    restart_every = _number(scene, raw, "restart_every", default_restart,
-                            lambda v: _is_multiple(v, scene.output_every),
-                            f"a positive multiple of output_every = {scene.output_every:g}")
-    snapshots_every = _number(scene, raw, "snapshots_every", None, lambda v: _is_multiple(v, dt),
-                              "a positive multiple of dt (dumps are written only when this is set)")
-    bin_width = _number(scene, raw, "bin_width", 0.5, lambda v: 0 < v <= scene.layer_height / 4,
-                        f"0 < bin_width <= layer_height / 4 = {scene.layer_height / 4:g}")
-    # 0.56: solid volume per area over the free-surface height measured at t = 2 here
-    # (0.546 to 0.566 over four scenes, r = 1 to 2, 8 d to 16 d layers)
-    packing_fraction = _number(scene, raw, "packing_fraction", 0.56, lambda v: 0.3 <= v <= 0.74,
-                               "0.3 <= packing_fraction <= 0.74 (settled volume fraction used to size the layer)")
-    base_jitter = _number(scene, raw, "base_jitter", 0.3, lambda v: 0 <= v <= 0.5,
-                          "0 <= base_jitter <= 0.5, base height spread in base diameters")
-    min_flow_velocity = _number(scene, raw, "min_flow_velocity", 0.02, lambda v: v >= 0,
-                                "min_flow_velocity >= 0, in (g d)^1/2 (0 disables the check)")
-    flow_check_time = _number(scene, raw, "flow_check_time", min(scene.t_end, 40.0), lambda v: v > 0,
-                              "flow_check_time > 0: time after the tilt by which the layer must flow")
-    thermo_every = _number(scene, raw, "thermo_every", 1.0, lambda v: _is_multiple(v, dt),
-                           "a positive multiple of dt (progress and NaN-check interval)")
+    restart_every = value("restart_every", default_restart)
+    if not _is_multiple(restart_every, scene.output_every):
+        raise _fail(scene, "restart_every", f"= {restart_every!r} is out of range (allowed: a positive "
+                    f"multiple of output_every = {scene.output_every:g})")
+    for key in ("snapshots_every", "thermo_every"):
+        if raw.get(key) is not None and not _is_multiple(raw[key], dt):
+            raise _fail(scene, key, f"= {raw[key]!r} is out of range (allowed: a positive multiple of dt = {dt:.6g})")
+    bin_width = value("bin_width")
+    if bin_width > scene.layer_height / 4:
+        raise _fail(scene, "bin_width", f"= {bin_width!r} is out of range (allowed: 0 < bin_width <= "
+                    f"layer_height / 4 = {scene.layer_height / 4:g})")
     # the dumped span must hold the shortest lag twice: one lag over several time origins
     latest_start = scene.t_end - 2.0 * DIFFUSION_LAGS[0]
-    diffusion_from = _number(scene, raw, "diffusion_from", None, lambda v: 0 <= v <= latest_start,
-                             f"0 <= diffusion_from <= t_end - {2.0 * DIFFUSION_LAGS[0]:g} = {latest_start:g}: "
-                             "time from which sphere heights are dumped for the vertical diffusion "
-                             "(unset: no dump)")
+    diffusion_from = raw.get("diffusion_from")
+    if diffusion_from is not None and diffusion_from > latest_start:
+        raise _fail(scene, "diffusion_from", f"= {diffusion_from!r} is out of range (allowed: 0 <= diffusion_from "
+                    f"<= t_end - {2.0 * DIFFUSION_LAGS[0]:g} = {latest_start:g}: time from which sphere heights "
+                    "are dumped for the vertical diffusion; unset: no dump)")
     return DemSettings(
-        box=(float(box[0]), float(box[1])), seed=seed, contact=contact, kn=kn, kt_ratio=kt_ratio,
-        friction=friction, restitution=restitution, tangential_damping=tangential_damping, dt=dt,
-        t_settle=t_settle, restart_every=restart_every, snapshots_every=snapshots_every,
-        bin_width=bin_width, packing_fraction=packing_fraction, base_jitter=base_jitter,
-        min_flow_velocity=min_flow_velocity, flow_check_time=flow_check_time,
-        thermo_every=thermo_every, diagnostics=diagnostics, size_spread=size_spread,
-        diffusion_from=diffusion_from, neighbor=neighbor,
+        box=(float(box[0]), float(box[1])), seed=value("seed"), contact=value("contact"), kn=float(kn),
+        kt_ratio=float(value("kt_ratio")), friction=float(value("friction")), restitution=float(restitution),
+        tangential_damping=float(value("tangential_damping")), dt=float(dt),
+        t_settle=_optional_float(raw.get("t_settle")), restart_every=float(restart_every),
+        snapshots_every=_optional_float(raw.get("snapshots_every")), bin_width=float(bin_width),
+        packing_fraction=float(packing_fraction), base_jitter=float(value("base_jitter")),
+        min_flow_velocity=float(value("min_flow_velocity")),
+        flow_check_time=float(value("flow_check_time", min(scene.t_end, 40.0))),
+        thermo_every=float(value("thermo_every")), diagnostics=value("diagnostics"),
+        size_spread=float(size_spread), diffusion_from=_optional_float(diffusion_from),
+        neighbor=value("neighbor"),
     )
+
+
+def _optional_float(value) -> float | None:
+    return None if value is None else float(value)
+
+
+def estimated_spheres(scene: Scene, box, packing_fraction: float) -> float:
+    """Flowing spheres of the settled layer (box area x height x packing over the mean sphere
+    volume): what generate would place, known before any geometry is built."""
+    solid = float(box[0]) * float(box[1]) * scene.layer_height * packing_fraction
+    diameters = species_diameters(scene)
+    shares = {"S": 1.0 - scene.f_large, "L": scene.f_large} if len(diameters) == 2 else {k: 1.0 for k in diameters}
+    return sum(solid * shares[k] / (math.pi / 6.0 * d ** 3) for k, d in diameters.items())

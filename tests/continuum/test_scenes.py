@@ -19,14 +19,14 @@ from continuum.parameters import KNOWN_NAMES, parameters_for
     (dict(angle_deg=0.0), "angle_deg"),
     (dict(layer_height=0.0), "layer_height"),
     (dict(initial="sideways"), "initial"),
-    (dict(params={"mu_x": 1.0}), "params"),
+    (dict(params={"mu_x": 1.0}), "params.mu_x"),
     (dict(params={"b": -1.0}), "params.b"),
     (dict(params={"mu_m": 0.1}), "params.mu_m"),
     (dict(size_ratio=1.25), "size_ratio"),
     (dict(size_ratio=4.0), "size_ratio"),
     (dict(continuum={"cells": 2}), "continuum.cells"),
     (dict(continuum={"rtol": 0.0}), "continuum.rtol"),
-    (dict(continuum={"stepper": "rk4"}), "continuum"),
+    (dict(continuum={"stepper": "rk4"}), "continuum.stepper"),
     (dict(continuum={"prescribed_velocity": "/no/such/file.csv"}), "continuum.prescribed_velocity"),
 ])
 def test_invalid_scene_names_the_field(scene_factory, changes, field):

@@ -2,7 +2,6 @@
 and never looks at anything but its training scenes."""
 import importlib.util
 import json
-import sys
 
 import numpy as np
 import pandas as pd
@@ -12,7 +11,6 @@ import yaml
 from continuum import run_scene
 from tests.helpers import REPO
 
-sys.path.insert(0, str(REPO / "workflow/scripts"))
 spec = importlib.util.spec_from_file_location("calibrate", REPO / "workflow/scripts/calibrate.py")
 calibrate = importlib.util.module_from_spec(spec)
 spec.loader.exec_module(calibrate)

@@ -3,10 +3,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from tests.helpers import workflow_script
-
-compare = workflow_script("compare")
-continuum_scene = workflow_script("continuum_scene")
+from chute_workflow import comparison as compare
+from chute_workflow import model_scene
 
 
 def profiles(source, times, y, f_of, v_of):
@@ -94,13 +92,13 @@ def test_layer_height_is_top_of_highest_bin():
 def test_sigmoid_fit_recovers_parameters(truth):
     y = np.arange(0.25, 12.0, 0.5)
     rng = np.random.default_rng(1)
-    f = continuum_scene.sigmoid(y, **truth) + rng.normal(0, 0.01, y.size)
-    fitted = continuum_scene.fit_sigmoid(y, f, 12.0)
+    f = model_scene.sigmoid(y, **truth) + rng.normal(0, 0.01, y.size)
+    fitted = model_scene.fit_sigmoid(y, f, 12.0)
     for key, value in truth.items():
         assert fitted[key] == pytest.approx(value, abs=0.08 * max(1.0, abs(value)))
 
 
 def test_flat_profile_fits_without_failure():
     y = np.arange(0.25, 12.0, 0.5)
-    fitted = continuum_scene.fit_sigmoid(y, np.full_like(y, 0.5), 12.0)
-    assert continuum_scene.sigmoid(y, **fitted) == pytest.approx(np.full_like(y, 0.5), abs=1e-6)
+    fitted = model_scene.fit_sigmoid(y, np.full_like(y, 0.5), 12.0)
+    assert model_scene.sigmoid(y, **fitted) == pytest.approx(np.full_like(y, 0.5), abs=1e-6)

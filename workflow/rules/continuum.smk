@@ -9,6 +9,7 @@ rule continuum_scene:
     output:
         scene=f"{RESULTS}/{{scene}}/continuum/scene.yaml",
         initial=f"{RESULTS}/{{scene}}/continuum/initial_fit.csv",
+        alignment=f"{RESULTS}/{{scene}}/continuum/alignment.json",
     log:
         f"{RESULTS}/{{scene}}/logs/continuum_scene.log",
     conda:
@@ -20,6 +21,7 @@ rule continuum_scene:
 rule continuum_oneway_scene:
     input:
         scene=rules.continuum_scene.output.scene,
+        alignment=rules.continuum_scene.output.alignment,
         dem_profiles=lambda wildcards: dem_file(wildcards.scene, "profiles.csv"),
     output:
         scene=f"{RESULTS}/{{scene}}/continuum_oneway/scene.yaml",

@@ -15,7 +15,6 @@ held-back scenes never enter the fit.
 """
 import logging
 import math
-import sys
 import tempfile
 from pathlib import Path
 
@@ -24,13 +23,9 @@ import pandas as pd
 import yaml
 from scipy.optimize import minimize
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-if "snakemake" in globals():
-    sys.path.insert(0, str(Path(snakemake.scriptdir).resolve()))
-    sys.path.insert(0, str(Path(snakemake.scriptdir).resolve().parents[1]))
-import compare  # noqa: E402
-import continuum_scene  # noqa: E402
-from continuum import run_scene  # noqa: E402
+from chute_workflow.comparison import layer_height, series_on_dem_times
+from chute_workflow.model_scene import prepare
+from continuum import run_scene
 
 
 def measured_closures(rheology_csv, names):
@@ -56,7 +51,7 @@ def ycom_objective(params, cases, workdir):
         if record["status"] == "failed":
             return math.inf
         total += ycom_change_error(pd.read_csv(out / "timeseries.csv"), case["dem_series"],
-                                   compare.layer_height(case["dem_profiles"]))
+                                   layer_height(case["dem_profiles"]))
     return total
 
 
@@ -67,7 +62,7 @@ def ycom_change_error(model_series, dem_series, height):
     hundredths of a diameter biased c by 15 % in a test when absolute ycom was fitted."""
     total = 0.0
     for species in ("ycom_L", "ycom_S"):
-        m, d = compare.series_on_dem_times(model_series, dem_series, species)
+        m, d = series_on_dem_times(model_series, dem_series, species)
         total += float(np.mean(((m - m[0]) - (d - d[0])) ** 2)) / height**2
     return total
 
@@ -87,8 +82,8 @@ def main(training, fixed, out_yaml, out_trace, names=("c",), max_evaluations=60)
         for case in training:
             folder = Path(workdir) / case["name"]
             folder.mkdir()
-            raw = continuum_scene.prepare(case["scene"], folder / "initial_fit.csv", case["dem_profiles"],
-                                          case["dem_run"], fixed)
+            raw, _ = prepare(case["scene"], folder / "initial_fit.csv", case["dem_profiles"], case["dem_run"],
+                             fixed)
             cases.append(dict(name=case["name"], raw=raw, dem_profiles=pd.read_csv(case["dem_profiles"]),
                               dem_series=pd.read_csv(case["dem_timeseries"])))
 

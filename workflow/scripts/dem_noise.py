@@ -1,5 +1,5 @@
 """Seed-to-seed DEM noise (results/validation/dem_noise.csv): two DEM runs of one scene that
-differ only in their seed, compared in the norms of the model errors (compare.py).
+differ only in their seed, compared in the norms of the model errors (chute_workflow.comparison).
 
 For each quantity q the two runs A (reference) and B (replica) give the RMS difference
 Delta_q = RMS(q_B - q_A) in compare.errors's norm (f_L profile: RMS over (t, y) bins;
@@ -16,15 +16,10 @@ this run (dem_archive_only without an archived replica) gets empty values and th
 """
 import logging
 import math
-import sys
-from pathlib import Path
 
 import pandas as pd
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-if "snakemake" in globals():
-    sys.path.insert(0, str(Path(snakemake.scriptdir).resolve()))
-import compare  # noqa: E402
+from chute_workflow import comparison as compare
 
 # The four DEM files of a pair, as the rule names its inputs (one list per key, pair order).
 PAIR_FILES = ("reference_profiles", "reference_timeseries", "replica_profiles", "replica_timeseries")

@@ -1,9 +1,6 @@
 """Per-scene figures in the style of the paper: DEM as symbols, the continuum model as lines
 (two-way solid, one-way dashed); the same colour for the same species or time everywhere.
 Heights are DEM heights (y = 0 at the mean top of the bumpy base)."""
-import sys
-from pathlib import Path
-
 import matplotlib
 
 matplotlib.use("Agg")
@@ -11,10 +8,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-if "snakemake" in globals():
-    sys.path.insert(0, str(Path(snakemake.scriptdir).resolve()))
-import compare  # noqa: E402
+from chute_workflow.comparison import base_offset, model_in_dem_coordinates, window_noise  # noqa: E402
 
 SPECIES_COLOURS = {"L": "tab:blue", "S": "tab:olive"}  # paper: large blue, small green
 MODEL_STYLES = {"continuum": ("-", "model (two-way)"), "continuum_oneway": ("--", "model (one-way, DEM v_x)")}
@@ -23,15 +17,15 @@ LABELS = {"f_L": r"$f_L$", "v_x": r"$v_x$ / $(gd)^{1/2}$", "I": r"$I$",
 
 
 def load(files: dict, part: str) -> dict:
-    """Each source's table, model heights moved into DEM coordinates (compare.base_alignment)."""
+    """Each source's table, model heights moved into DEM coordinates (comparison.base_alignment)."""
     tables = {}
     for source in ("dem", *MODEL_STYLES):
         if f"{source}_{part}" not in files:
             continue
         table = pd.read_csv(files[f"{source}_{part}"])
         if source != "dem":
-            offset = compare.scene_offset(files[f"{source}_scene"])
-            table = compare.model_in_dem_coordinates(table, offset, ["y", "ycom_L", "ycom_S"])
+            offset = base_offset(files.get("alignment"))
+            table = model_in_dem_coordinates(table, offset, ["y", "ycom_L", "ycom_S"])
         tables[source] = table
     return tables
 
@@ -80,7 +74,7 @@ def profile_figure(profiles, column, times, path, title):
 
 
 def noise_band(values: pd.Series) -> np.ndarray:
-    noise = compare.window_noise(values.to_numpy())
+    noise = window_noise(values.to_numpy())
     return np.full(len(values), noise if np.isfinite(noise) else 0.0)
 
 

@@ -8,15 +8,17 @@ from pathlib import Path
 import pandas as pd
 import yaml
 
+from chute_workflow.comparison import base_offset
+
 VELOCITY_FILE = "prescribed_velocity.csv"
 
 
-def main(scene_path, dem_profiles, out_scene):
+def main(scene_path, alignment_json, dem_profiles, out_scene):
     raw = yaml.safe_load(Path(scene_path).read_text())
     raw["continuum"] = dict(raw.get("continuum") or {})
     new_dir = Path(out_scene).parent
     new_dir.mkdir(parents=True, exist_ok=True)
-    offset = float((raw.get("dem_alignment") or {}).get("base_offset", 0.0))
+    offset = base_offset(alignment_json)
     velocity = pd.read_csv(dem_profiles, usecols=["t", "y", "v_x"])
     velocity.assign(y=velocity["y"] - offset).to_csv(new_dir / VELOCITY_FILE, index=False, float_format="%.8g")
     raw["continuum"]["prescribed_velocity"] = VELOCITY_FILE  # in model heights, beside the scene
@@ -29,4 +31,4 @@ def main(scene_path, dem_profiles, out_scene):
 
 if __name__ == "__main__":
     logging.basicConfig(filename=snakemake.log[0], level=logging.INFO)
-    main(snakemake.input.scene, snakemake.input.dem_profiles, snakemake.output.scene)
+    main(snakemake.input.scene, snakemake.input.alignment, snakemake.input.dem_profiles, snakemake.output.scene)

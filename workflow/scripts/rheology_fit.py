@@ -34,7 +34,8 @@ import pandas as pd
 import yaml
 from scipy.optimize import curve_fit
 
-RHO_P = 6.0 / math.pi
+from chute_core.species import RHO_P
+
 DIAMETER = 1.0  # monodisperse layers of small spheres (d_mix = d)
 # Past a shear strain of about one a sphere's vertical motion has decorrelated (ballistic
 # and caged start behind it): msd_y grows linearly in tau from there on.

@@ -17,15 +17,11 @@ one scene are correlated in time and over neighbouring bins (a sphere spans seve
 count is not a number of independent samples.
 """
 import logging
-import sys
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
-if "snakemake" in globals():
-    sys.path.insert(0, str(Path(snakemake.scriptdir).resolve().parents[1]))
-from continuum.dilatancy import G_TABLE, g_coefficients, g_of_f  # noqa: E402
+from continuum.dilatancy import G_TABLE, g_coefficients, g_of_f
 
 
 def bulk_margin(size_ratio: float, margin_d: float, margin_large: float) -> float:

@@ -1,0 +1,354 @@
+"""What a workflow run will do, decided before any job: scenes, roles, replicas, the archive.
+
+``workflow/rules/common.smk`` builds one ``Plan`` from the config and hands its lists and
+input functions to the rules; everything here is plain Python, tested without Snakemake.
+
+Every scene is checked as a whole when the plan is made (``check_scene_file``): the strict
+YAML reader (duplicate keys, syntax errors with file and line), the field table of
+chute_core.fields (unknown keys with the nearest valid name, types, ranges), the model's
+rules (closure parameters, numerics) where the scene has ``continuum``, and DEM's (box, time
+step, intervals, sphere count) where it has ``dem``. A bad scene stops the run before any job
+with a PlanError naming the file, the scene and the field.
+"""
+from __future__ import annotations
+
+import difflib
+import glob
+import json
+import sys
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable
+
+import yaml
+
+from chute_core.errors import SceneError
+from chute_core.scene import Scene, load_scene
+from chute_core.yamlfile import load_yaml
+
+# What a DEM run depends on: an archived run counts only while these are unchanged.
+DEM_KEYS = ("size_ratio", "f_large", "angle_deg", "layer_height", "initial", "t_end", "output_every", "dem")
+DEM_PARTS = ("profiles.csv", "timeseries.csv", "run.json")
+FIGURES = ["f_L_profiles", "v_x_profiles", "ycom", "v_avg", "I_tau_profiles"]
+
+
+class PlanError(ValueError):
+    """A config or scene that cannot run; the message names the file and the field."""
+
+
+def check_config_files(paths) -> None:
+    """Each config file read strictly: a duplicate key or a YAML error names the file and line."""
+    for path in paths:
+        try:
+            load_yaml(path)
+        except SceneError as error:
+            raise PlanError(f"config {error}") from None
+
+
+def check_config_keys(config: dict, schema_path: Path) -> None:
+    """Unknown config keys (top level and one level down) named with the nearest valid one,
+    before the schema's own check (whose message does not suggest a name)."""
+    schema = yaml.safe_load(Path(schema_path).read_text())
+    _check_keys(config, schema, "")
+
+
+def _check_keys(values: Any, schema: dict, prefix: str) -> None:
+    if not isinstance(values, dict) or schema.get("additionalProperties", True) is not False:
+        return
+    known = list(schema.get("properties", {}))
+    for key in values:
+        if key not in known:
+            close = difflib.get_close_matches(str(key), known, n=1, cutoff=0.6)
+            hint = f"; did you mean '{prefix}{close[0]}'?" if close else ""
+            raise PlanError(f"config: key '{prefix}{key}' is not known{hint} (known: {', '.join(known)})")
+        _check_keys(values[key], schema["properties"][key], f"{prefix}{key}.")
+
+
+def check_scene(scene: Scene) -> None:
+    """The engines' own rules for a loaded scene: closure parameters and numerics where it
+    has `continuum`, DEM settings and the sphere-count bound where it has `dem`."""
+    if scene.continuum is not None:
+        from continuum.parameters import parameters_for
+        from continuum.solver import numerics_for
+
+        parameters_for(scene, warn=lambda message: None)
+        numerics_for(scene)
+    if scene.dem is not None:
+        from lammps_inputs.settings import load_dem_settings
+
+        load_dem_settings(scene)
+
+
+def check_scene_file(path: Path) -> tuple[Scene, dict]:
+    """A scene file checked as a whole (both engines' sections), and its raw mapping."""
+    try:
+        raw = load_yaml(path)
+        scene = load_scene(path)
+        check_scene(scene)
+    except SceneError as error:
+        raise PlanError(f"invalid scene {path}: {error}") from None
+    if not (scene.continuum is not None or scene.dem is not None):
+        raise PlanError(f"invalid scene {path}: scene {scene.name!r} has neither 'dem' nor 'continuum'; "
+                        "nothing to run (add `continuum: {}` for the model, `dem: {}` for DEM)")
+    return scene, raw
+
+
+def scene_paths(patterns, repo: Path, what: str = "scenes") -> list[Path]:
+    paths = []
+    for pattern in patterns:
+        matched = sorted(glob.glob(str(repo / pattern)))
+        if not matched:
+            raise PlanError(f"config '{what}': pattern {pattern!r} matches no scene file")
+        paths.extend(Path(p) for p in matched)
+    return paths
+
+
+def load_scene_table(patterns, repo: Path, what: str = "scenes") -> dict[str, dict]:
+    """Every scene of the patterns, checked, by name: what the rules need of each."""
+    table: dict[str, dict] = {}
+    for path in scene_paths(patterns, repo, what):
+        scene, raw = check_scene_file(path)
+        if scene.name in table:
+            raise PlanError(f"scene name {scene.name!r} is used by both {table[scene.name]['path']} and {path}")
+        table[scene.name] = {
+            "path": str(path),
+            "dem_definition": {k: raw.get(k) for k in DEM_KEYS},
+            "size_ratio": scene.size_ratio,
+            "dem": scene.dem is not None,
+            "diffusion": (scene.dem or {}).get("diffusion_from") is not None,
+            "continuum": scene.continuum is not None,
+            "monodisperse": scene.monodisperse,
+        }
+    return table
+
+
+def without_seed(definition: dict) -> dict:
+    """A scene's DEM definition but for its seed: what a replica shares with its reference."""
+    return {**definition, "dem": {k: v for k, v in definition["dem"].items() if k != "seed"}}
+
+
+def check_replicas(replicas: dict, scenes: dict) -> dict:
+    """Config 'replicas' (replica -> reference), checked against every scene of the config
+    (before dem_archive_only leaves any out): both DEM scenes, the same definition but for
+    another DEM seed, no replica of a replica."""
+    for replica, reference in replicas.items():
+        for role, name in (("replica", replica), ("reference", reference)):
+            if name not in scenes or not scenes[name]["dem"]:
+                raise PlanError(f"config 'replicas': {role} {name!r} must be a scene of this config with "
+                                f"a 'dem' section (scenes: {', '.join(sorted(scenes))})")
+        if reference in replicas or replica == reference:
+            raise PlanError(f"config 'replicas': reference {reference!r} of {replica!r} must be a scene "
+                            "that is not itself a replica")
+        unseeded = [without_seed(scenes[name]["dem_definition"]) for name in (replica, reference)]
+        differ = sorted(k for k in unseeded[0] if unseeded[0][k] != unseeded[1][k])
+        if differ:
+            raise PlanError(f"config 'replicas': {replica!r} must be {reference!r} with another DEM seed "
+                            f"only; it differs in {', '.join(differ)}")
+        if scenes[replica]["dem_definition"] == scenes[reference]["dem_definition"]:
+            raise PlanError(f"config 'replicas': {replica!r} has the dem.seed of {reference!r}; the same seed "
+                            "repeats the run exactly and measures no noise")
+    return dict(replicas)
+
+
+def archive_folder(path: str, repo: Path, cwd: Path) -> str:
+    """The archive as targets name it: relative to the working directory when inside it."""
+    folder = (repo / path).resolve()
+    return str(folder.relative_to(cwd)) if folder.is_relative_to(cwd) else str(folder)
+
+
+def is_archived(folder: Path, entry: dict, say: Callable[[str], None]) -> bool:
+    """A complete DEM run of exactly this scene definition, committed in the archive folder."""
+    try:
+        same = yaml.safe_load((folder / "scene.yaml").read_text()) == entry["dem_definition"]
+        complete = json.loads((folder / "run.json").read_text()).get("status") == "complete"
+    except (OSError, ValueError):
+        return False
+    if not same:
+        say(f"chute-seg: archived DEM of {folder.name!r} is of an older scene definition; DEM will rerun")
+    return same and complete
+
+
+def alternatives(names) -> str:
+    """A wildcard constraint matching exactly these names (or nothing)."""
+    return "|".join(sorted(names)) if names else "(?!x)x"
+
+
+def _stderr(text: str) -> None:
+    print(text, file=sys.stderr)
+
+
+@dataclass
+class Plan:
+    """The scene table of one config and everything the rules derive from it."""
+
+    config: dict
+    repo: Path
+    cwd: Path = field(default_factory=Path.cwd)
+    say: Callable[[str], None] = _stderr
+
+    def __post_init__(self) -> None:
+        config = self.config
+        self.results = config["results"]
+        scenes = load_scene_table(config["scenes"], self.repo)
+        self.replicas = check_replicas(config["replicas"], scenes)
+        self.archive = archive_folder(config["dem_archive"], self.repo, self.cwd) if config.get("dem_archive") else None
+        self.archived = [name for name, entry in scenes.items()
+                         if self.archive and entry["dem"] and is_archived(Path(self.archive) / name, entry, self.say)]
+        if config["dem_archive_only"]:
+            unarchived = [name for name, s in scenes.items() if s["dem"] and name not in self.archived]
+            if unarchived:
+                self.say(f"chute-seg: dem_archive_only: leaving out {len(unarchived)} scene(s) without an "
+                         f"archived DEM run: {', '.join(unarchived)}")
+            scenes = {name: s for name, s in scenes.items() if name not in unarchived}
+        self.scenes = scenes
+        self.dem_scenes = [name for name, s in scenes.items() if s["dem"]]
+        # DEM scenes that also make diffusion.csv (dem.diffusion_from)
+        self.diffusion_scenes = [name for name in self.dem_scenes if scenes[name]["diffusion"]]
+        self.continuum_scenes = [name for name, s in scenes.items() if s["continuum"]]
+        # One-way coupling (velocity from DEM) only where there is DEM and a segregation equation.
+        self.one_way_scenes = [name for name in self.continuum_scenes
+                               if config["one_way"] and scenes[name]["dem"] and not scenes[name]["monodisperse"]]
+        rheology = config["rheology"]
+        self.rheology_scenes = sorted(set(load_scene_table(rheology, self.repo, "rheology")) & set(scenes)) \
+            if rheology else []
+        if set(self.rheology_scenes) - set(self.dem_scenes):
+            raise PlanError(f"config 'rheology': scenes {sorted(set(self.rheology_scenes) - set(self.dem_scenes))} "
+                            "must also be in 'scenes' and have a 'dem' section")
+        self.calibration = config.get("calibration")
+        self.training_scenes = self.calibration["training"] if self.calibration else []
+        for name in self.training_scenes:
+            if name not in scenes or not (scenes[name]["dem"] and scenes[name]["continuum"]):
+                raise PlanError(f"config 'calibration.training': {name!r} must be a scene of this run with "
+                                "dem and continuum")
+        if set(self.training_scenes) & set(self.replicas):
+            raise PlanError(f"config 'calibration.training': {sorted(set(self.training_scenes) & set(self.replicas))} "
+                            "are replicas (config 'replicas'): a replica measures DEM noise and is never fitted on")
+        self.to_archive = [name for name in self.dem_scenes if self.archive and name not in self.archived]
+        # Replica pairs whose two DEM runs are both in this run (dem_archive_only may leave one out).
+        self.seed_pairs = {replica: reference for replica, reference in self.replicas.items()
+                           if replica in self.dem_scenes and reference in self.dem_scenes}
+        self.mixture_dem_scenes = [name for name in self.dem_scenes if not scenes[name]["monodisperse"]]
+
+    # --- roles and files of one scene ---------------------------------------------------
+
+    def scene_role(self, name: str) -> str:
+        """replica: another DEM seed of a reference scene (measures the DEM noise, never fitted
+        on, never counted towards the goal); check: monodisperse; training: the closures were
+        fitted on it; held_back: a mixture never used in any fit."""
+        if name in self.replicas:
+            return "replica"
+        if self.scenes[name]["monodisperse"]:
+            return "check"
+        return "training" if name in self.training_scenes else "held_back"
+
+    def frozen_closure_names(self) -> list[str]:
+        """Closure constants the calibration freezes at their DEM-measured values (needs rheology)."""
+        if not self.rheology_scenes:
+            return []
+        return [name for name in ("a", "b") if self.calibration.get(f"measured_{name}", True)]
+
+    def dem_file(self, scene: str, part: str) -> str:
+        """A DEM output of a scene (part: profiles.csv, timeseries.csv, run.json, diffusion.csv
+        where the scene has dem.diffusion_from, or benchmark): from the archive where the
+        scene's run is archived, else from this run's results."""
+        if scene in self.archived:
+            return f"{self.archive}/{scene}/" + ("dem_run.tsv" if part == "benchmark" else part)
+        if part == "benchmark":
+            return f"{self.results}/{scene}/benchmarks/dem_run.tsv"
+        return f"{self.results}/{scene}/dem/{part}"
+
+    def sources_of(self, scene: str) -> list[str]:
+        """The model outputs a scene has: some of dem, continuum, continuum_oneway."""
+        sources = []
+        if self.scenes[scene]["dem"]:
+            sources.append("dem")
+        if self.scenes[scene]["continuum"]:
+            sources.append("continuum")
+        if scene in self.one_way_scenes:
+            sources.append("continuum_oneway")
+        return sources
+
+    # --- inputs of the rules --------------------------------------------------------------
+
+    def calibration_inputs(self) -> dict:
+        files = {
+            "scenes": [self.scenes[name]["path"] for name in self.training_scenes],
+            "dem_profiles": [self.dem_file(name, "profiles.csv") for name in self.training_scenes],
+            "dem_timeseries": [self.dem_file(name, "timeseries.csv") for name in self.training_scenes],
+            "dem_runs": [self.dem_file(name, "run.json") for name in self.training_scenes],
+        }
+        if self.frozen_closure_names():
+            files["rheology"] = f"{self.results}/validation/rheology_fit.csv"
+        return files
+
+    def comparison_inputs(self, scene: str) -> dict:
+        """Contract files and run records of every source of a scene, by name."""
+        files = {}
+        for source in self.sources_of(scene):
+            if source == "dem":
+                for part in DEM_PARTS + ("benchmark",):
+                    files[f"dem_{part.split('.')[0]}"] = self.dem_file(scene, part)
+                continue
+            for part in ("profiles.csv", "timeseries.csv", "run.json", "scene.yaml"):
+                files[f"{source}_{part.split('.')[0]}"] = f"{self.results}/{scene}/{source}/{part}"
+            files[f"{source}_benchmark"] = f"{self.results}/{scene}/benchmarks/{source}_run.tsv"
+        if self.scenes[scene]["dem"] and self.scenes[scene]["continuum"]:
+            # where the model's base sits in DEM: both models of the scene share it
+            files["alignment"] = f"{self.results}/{scene}/continuum/alignment.json"
+        return files
+
+    def continuum_scene_inputs(self, scene: str) -> dict:
+        """DEM files the continuum scene is prepared from (none for a continuum-only scene), and
+        the calibrated closure constants where the config calibrates."""
+        files = {}
+        if self.calibration:
+            files["calibration"] = f"{self.results}/validation/calibration.yaml"
+        if self.scenes[scene]["dem"]:
+            files["dem_profiles"] = self.dem_file(scene, "profiles.csv")
+            files["dem_run"] = self.dem_file(scene, "run.json")
+        return files
+
+    def unmeasured_pairs(self) -> dict:
+        """Replica pairs left out of the seed noise, each with its reference and the reason."""
+        return {replica: (reference, f"DEM of {', '.join(n for n in (replica, reference) if n not in self.dem_scenes)} "
+                                     "not in this run (dem_archive_only: no archived run)")
+                for replica, reference in self.replicas.items() if replica not in self.seed_pairs}
+
+    def seed_pair_inputs(self) -> dict:
+        """Both DEM runs of every measured replica pair, in seed_pairs order."""
+        return {
+            "reference_profiles": [self.dem_file(ref, "profiles.csv") for ref in self.seed_pairs.values()],
+            "reference_timeseries": [self.dem_file(ref, "timeseries.csv") for ref in self.seed_pairs.values()],
+            "replica_profiles": [self.dem_file(rep, "profiles.csv") for rep in self.seed_pairs],
+            "replica_timeseries": [self.dem_file(rep, "timeseries.csv") for rep in self.seed_pairs],
+        }
+
+    def replica_series_input(self, scene: str) -> dict:
+        """A reference scene's replica DEM ycom(t), for its ycom figure (none for other scenes)."""
+        return {"replica_timeseries": [self.dem_file(rep, "timeseries.csv")
+                                       for rep, ref in self.seed_pairs.items() if ref == scene]}
+
+    def validation_outputs(self) -> dict:
+        """What the validation stage makes under this config, by name."""
+        files = {}
+        results = self.results
+        if self.rheology_scenes:
+            files["rheology_table"] = f"{results}/validation/rheology_fit.csv"
+            files["rheology_figure"] = f"{results}/validation/rheology_fit.png"
+        if self.calibration:
+            files["calibration"] = f"{results}/validation/calibration.yaml"
+            files["validation_table"] = f"{results}/validation/validation_metrics.csv"
+        if self.replicas:
+            files["dem_noise"] = f"{results}/validation/dem_noise.csv"
+        if self.rheology_scenes and self.mixture_dem_scenes:
+            files["solids_fraction_table"] = f"{results}/validation/solids_fraction_check.csv"
+            files["solids_fraction_figure"] = f"{results}/validation/solids_fraction_check.png"
+        return files
+
+    def final_outputs(self) -> list[str]:
+        results = self.results
+        per_scene = [f"{results}/{scene}/comparison/metrics.csv" for scene in self.scenes]
+        per_scene += [f"{results}/{scene}/figures/{figure}.png" for scene in self.scenes for figure in FIGURES]
+        spanning = [f"{results}/report/{name}" for name in
+                    ("metrics.csv", "error_vs_runtime.csv", "error_vs_runtime.png", "report.html")]
+        return per_scene + spanning + list(self.validation_outputs().values())
