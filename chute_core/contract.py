@@ -69,3 +69,28 @@ def write_diffusion(frame: pd.DataFrame, path: str | Path) -> None:
 def write_run_json(record: Mapping[str, Any], path: str | Path) -> None:
     text = json.dumps(record, indent=2, sort_keys=True, default=str)
     _replace_atomically(Path(path), lambda tmp: tmp.write_text(text + "\n"))
+
+
+def write_text_atomically(path: str | Path, text: str) -> None:
+    """Any state or input file: whole or not there, never cut short by a kill."""
+    _replace_atomically(Path(path), lambda tmp: tmp.write_text(text))
+
+
+def read_json_state(path: str | Path, say=None) -> dict | None:
+    """A JSON state file (a run record, a ledger, a setup): None where it does not exist, and
+    None where it cannot be read (truncated by a kill, or edited by hand), after setting it
+    aside as <name>.corrupt and saying so, so that the caller rebuilds it."""
+    path = Path(path)
+    if not path.is_file():
+        return None
+    try:
+        value = json.loads(path.read_text())
+        if not isinstance(value, dict):
+            raise ValueError(f"holds {type(value).__name__}, not a mapping")
+        return value
+    except (ValueError, UnicodeDecodeError) as error:
+        aside = path.with_name(path.name + ".corrupt")
+        os.replace(path, aside)
+        if say is not None:
+            say(f"{path} is unreadable ({error}); set aside as {aside.name} and rebuilt")
+        return None

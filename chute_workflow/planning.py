@@ -193,7 +193,7 @@ class Plan:
         self.replicas = check_replicas(config["replicas"], scenes)
         self.archive = archive_folder(config["dem_archive"], self.repo, self.cwd) if config.get("dem_archive") else None
         self.archived = [name for name, entry in scenes.items()
-                         if self.archive and entry["dem"] and is_archived(Path(self.archive) / name, entry, self.say)]
+                         if self.archive and entry["dem"] and is_archived(self.cwd / self.archive / name, entry, self.say)]
         if config["dem_archive_only"]:
             unarchived = [name for name, s in scenes.items() if s["dem"] and name not in self.archived]
             if unarchived:

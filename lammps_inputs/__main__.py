@@ -32,7 +32,8 @@ def main(argv: list[str] | None = None) -> int:
     binning = commands.add_parser("bin", help="raw LAMMPS outputs in DIR -> profiles.csv, timeseries.csv")
     binning.add_argument("dir")
     args = parser.parse_args(argv)
-    signal.signal(signal.SIGTERM, _stop)
+    for signum in (signal.SIGTERM, signal.SIGHUP):  # run.json then says "interrupted", with the costs
+        signal.signal(signum, _stop)
     try:
         if args.command == "generate":
             generate(load_scene(args.scene), args.out)

@@ -40,6 +40,7 @@ import numpy as np
 import pandas as pd
 
 from chute_core.layer import free_surface_index
+from chute_core.species import RHO_P
 from chute_core.contract import (DEM_PROFILE_COLUMNS, DIFFUSION_COLUMNS, write_diffusion, write_profiles,
                                 write_timeseries)
 

@@ -16,10 +16,12 @@ from __future__ import annotations
 
 import json
 import math
+import sys
 from dataclasses import dataclass
 from pathlib import Path
 from string import Template
 
+from chute_core.contract import read_json_state, write_text_atomically
 from chute_core.scene import Scene
 from chute_core.species import RHO_P, species_diameters
 
@@ -192,11 +194,17 @@ def scene_fingerprint(scene: Scene) -> dict:
         "output_every": scene.output_every, "dem": dict(scene.dem or {})}))
 
 
-def clear_stale_run(out: Path, fingerprint: dict) -> None:
-    """Remove the run outputs of a different scene definition: its restarts must never be resumed."""
+def clear_stale_run(out: Path, fingerprint: dict, say=None) -> None:
+    """Remove the run outputs of a different scene definition, or of one that cannot be told
+    (its setup unreadable, set aside): their restarts must never be resumed."""
     setup_file = out / SETUP_FILE
-    if not setup_file.is_file() or read_setup(out).get("scene_fingerprint") == fingerprint:
+    if not setup_file.is_file():
         return
+    setup = read_json_state(setup_file, say)
+    if setup is not None and setup.get("scene_fingerprint") == fingerprint:
+        return
+    if setup is None and say is not None:
+        say(f"{out}: the run there cannot be matched to this scene without its setup; starting it afresh")
     for pattern in RUN_OUTPUTS:
         for path in out.glob(pattern):
             path.unlink()
@@ -209,14 +217,19 @@ def neighbor_text(settings: DemSettings) -> str:
     return f"neighbor        {NEIGHBOR_SKIN} bin"
 
 
-def generate(scene: Scene, out_dir: str | Path) -> dict:
+def _say_to_stderr(text: str) -> None:
+    print(text, file=sys.stderr, flush=True)
+
+
+def generate(scene: Scene, out_dir: str | Path, say=_say_to_stderr) -> dict:
     """Write the inputs for the scene into out_dir; return the setup record (also dem_setup.json).
-    Deterministic: the same scene gives the same files, so regenerating keeps a run resumable."""
+    Deterministic: the same scene gives the same files, so regenerating keeps a run resumable.
+    Every file is written whole (temporary name, then rename), the setup last."""
     settings = load_dem_settings(scene)
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     fingerprint = scene_fingerprint(scene)
-    clear_stale_run(out, fingerprint)
+    clear_stale_run(out, fingerprint, say)
     packing = build_packing(scene, settings)
     schedule = make_schedule(scene, settings, packing.top_z - packing.base_reference_z)
     bins = bin_layout(scene, settings, packing)
@@ -243,10 +256,11 @@ def generate(scene: Scene, out_dir: str | Path) -> dict:
     flow = _InputTemplate((TEMPLATES / "in.chute").read_text()).substitute(
         common, angle_deg=f"{scene.angle_deg:.10g}", diagnostics="\n".join(diagnostics),
         thermo_velocity="v_v_avg")
-    (out / "chute.data").write_text(data_file_text(scene, packing))
-    (out / "in.contact").write_text(contact_text(scene, settings))
-    (out / "in.settle").write_text(settle)
-    (out / "in.chute").write_text(flow)
+    # each file whole or absent; dem_setup.json last, as it marks the set complete
+    write_text_atomically(out / "chute.data", data_file_text(scene, packing))
+    write_text_atomically(out / "in.contact", contact_text(scene, settings))
+    write_text_atomically(out / "in.settle", settle)
+    write_text_atomically(out / "in.chute", flow)
     lx, ly = settings.box
     setup = {
         "scene": scene.name, "scene_fingerprint": fingerprint, "settings": settings.as_record(),
@@ -271,7 +285,7 @@ def generate(scene: Scene, out_dir: str | Path) -> dict:
         "initial_lattice_top_y": float(packing.top_z - packing.base_reference_z),
         "n_atoms": int(len(packing.species)),
     }
-    (out / SETUP_FILE).write_text(json.dumps(setup, indent=2) + "\n")
+    write_text_atomically(out / SETUP_FILE, json.dumps(setup, indent=2) + "\n")
     return setup
 
 

@@ -8,7 +8,6 @@ and "complete" only once the contract CSVs (or, with raw_only, the raw files) ar
 """
 from __future__ import annotations
 
-import json
 import math
 import os
 import re
@@ -21,11 +20,11 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable
 
-from chute_core.contract import write_run_json
+from chute_core.contract import read_json_state, write_run_json
 from chute_core.scene import Scene, load_scene
 
 from .binning import bin_outputs, slip, write_contract
-from .generate import INPUT_FILES, SETUP_FILE, generate, read_setup, scene_fingerprint
+from .generate import INPUT_FILES, SETUP_FILE, generate, scene_fingerprint
 from .lammps_env import lmp_binary, mpiexec, subprocess_env
 from .settings import DemSettings, load_dem_settings
 
@@ -191,16 +190,18 @@ def settled_layer_height(out: Path) -> float | None:
     return None
 
 
-def ensure_generated(scene: Scene, out: Path) -> dict:
-    """Inputs for the scene in out: reused where they were generated for this very scene."""
-    if (out / SETUP_FILE).is_file() and all((out / f).is_file() for f in INPUT_FILES):
-        setup = read_setup(out)
-        if setup.get("scene_fingerprint") == scene_fingerprint(scene):
+def ensure_generated(scene: Scene, out: Path, progress: Callable[[str], None]) -> dict:
+    """Inputs for the scene in out: reused where they were generated for this very scene (an
+    unreadable setup is set aside and the inputs are generated again)."""
+    if all((out / f).is_file() for f in INPUT_FILES):
+        setup = read_json_state(out / SETUP_FILE, progress)
+        if setup is not None and setup.get("scene_fingerprint") == scene_fingerprint(scene):
             return setup
-    return generate(scene, out)
+    return generate(scene, out, say=progress)
 
 
 def settle(out: Path, setup: dict, launch: Launch, progress: Callable[[str], None]) -> None:
+    """Settle the layer at theta = 0 into settled.restart (t = 0 of the flow), unless done."""
     if (out / "settled.restart").is_file():
         return
     steps = setup["schedule"]["settle_steps"]
@@ -237,38 +238,60 @@ def flow(out: Path, setup: dict, settings: DemSettings, launch: Launch, progress
                        watch, "none")
         except DemRunError as err:
             unreadable = any("restart" in e.lower() for e in watch.errors) and watch.last_time is None
-            if restarts and unreadable:
-                progress(f"[flow] {start.name} is unreadable ({err}); falling back to the one before")
-                start.unlink()
-                continue
-            raise
+            if not unreadable:
+                raise
+            set_aside(start)
+            if restarts:
+                progress(f"[flow] {start.name} is unreadable ({err}); set aside, falling back to the one before")
+            else:  # the settled state itself: settle again (deterministic, so the run is the same)
+                progress(f"[flow] {start.name} is unreadable ({err}); set aside, settling again")
+                settle(out, setup, launch, progress)
+            continue
         finally:
             prune_restarts(out)
         checkpoint()
 
 
-def read_record(out: Path) -> dict:
-    path = out / "run.json"
-    return json.loads(path.read_text()) if path.is_file() else {}
+def set_aside(path: Path) -> Path:
+    """Keep a corrupt state file for inspection, out of the runner's way: <name>.corrupt."""
+    aside = path.with_name(path.name + ".corrupt")
+    os.replace(path, aside)
+    return aside
+
+
+def read_record(out: Path, progress: Callable[[str], None] | None = None) -> dict:
+    return read_json_state(out / "run.json", progress) or {}
 
 
 COSTS_FILE = "costs.json"
 COST_KEYS = ("wall_s", "cpu_s", "restarts_used")
 
 
-def read_costs(out: Path, record: dict) -> dict:
+def read_costs(out: Path, record: dict, progress: Callable[[str], None] | None = None) -> dict:
     """Costs of earlier attempts: from run.json, else from the costs ledger (Snakemake deletes
     a job's outputs, run.json among them, before it reruns the job)."""
     if all(key in record for key in COST_KEYS):
         return {key: record[key] for key in COST_KEYS}
-    path = out / COSTS_FILE
-    return json.loads(path.read_text()) if path.is_file() else {}
+    return read_json_state(out / COSTS_FILE, progress) or {}
 
 
 def write_record(record: dict, out: Path) -> None:
     """run.json, and the ledger of its costs beside it."""
     write_run_json(record, out / "run.json")
     write_run_json({key: record[key] for key in COST_KEYS if key in record}, out / COSTS_FILE)
+
+
+def _alive(pid) -> bool:
+    """Whether a process of this pid runs on this machine (a record's writer, say)."""
+    if not isinstance(pid, int) or pid <= 0 or pid == os.getpid():
+        return False
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
 
 
 def provenance(scene: Scene, setup: dict, settings: DemSettings, out: Path, launch: Launch) -> dict:
@@ -296,18 +319,27 @@ def run_scene(scene_source, out_dir: str | Path, threads: int = 1, mpi: int = 1,
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     launch = Launch(threads=threads, mpi=mpi)
-    previous = read_record(out)
+    previous = read_record(out, progress)
     if previous.get("status") == "complete" and (raw_only or (out / "profiles.csv").is_file()):
         progress(f"[{scene.name}] already complete in {out}")
         return previous
-    ledger = read_costs(out, previous)
+    if previous.get("status") == "running" and _alive(previous.get("pid")):
+        raise DemRunError(f"another runner (pid {previous['pid']}) is working in {out}; two would corrupt "
+                          "each other's restarts (stop it, or wait for it)")
+    if previous.get("status") == "running":
+        progress(f"[{scene.name}] the attempt of pid {previous.get('pid')} ended without a word (killed); "
+                 "resuming from its last restart")
+        write_record({**previous, "status": "interrupted",
+                      "error": "killed: the process ended without recording why"}, out)
+    ledger = read_costs(out, previous, progress)
     earlier_wall = ledger.get("wall_s", 0.0)
     earlier_cpu = ledger.get("cpu_s", 0.0)
     started = time.monotonic()
     cpu_before = resource.getrusage(resource.RUSAGE_CHILDREN)
-    setup = ensure_generated(scene, out)
+    setup = ensure_generated(scene, out, progress)
     record = provenance(scene, setup, settings, out, launch)
     record["restarts_used"] = ledger.get("restarts_used", 0)
+    record["pid"] = os.getpid()
     for stale in ("profiles.csv", "timeseries.csv", "diffusion.csv"):
         (out / stale).unlink(missing_ok=True)
 
@@ -339,7 +371,8 @@ def run_scene(scene_source, out_dir: str | Path, threads: int = 1, mpi: int = 1,
             if not raw_only:
                 write_contract(out, profiles, series)
     except BaseException as err:  # SIGTERM and Ctrl-C too: never left looking complete
-        write_record({**record, "status": "failed", "error": str(err) or type(err).__name__, **costs()}, out)
+        status = "interrupted" if isinstance(err, (KeyboardInterrupt, SystemExit)) else "failed"
+        write_record({**record, "status": status, "error": str(err) or type(err).__name__, **costs()}, out)
         raise
     record.update(status="complete", outputs="raw" if raw_only or not settings.diagnostics else "contract",
                   **costs())

@@ -168,7 +168,7 @@ def test_interrupted_run_resumes_to_the_same_binned_files(lnb_run, tmp_path):
     proc.wait(timeout=30)
     assert not (out / "profiles.csv").exists()
     first = json.loads((out / "run.json").read_text())
-    assert first["status"] != "complete"
+    assert first["status"] == "interrupted" and "signal" in first["error"]
     (out / "run.json").unlink()  # as Snakemake removes a job's outputs before rerunning it
 
     record = run_scene(scene_file, out, raw_only=True, progress=quiet)

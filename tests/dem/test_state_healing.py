@@ -1,0 +1,121 @@
+"""State that heals: a DEM folder whose setup, record, ledger or restart was cut short (a kill
+mid-write, a full disk) is detected, the file named and set aside as <name>.corrupt, and the
+rerun rebuilds it and completes with the same results. Real LAMMPS on a tiny chute."""
+from __future__ import annotations
+
+import json
+import shutil
+import subprocess
+import sys
+
+import pytest
+
+from lammps_inputs import generate, run_scene
+from lammps_inputs.runner import flow_restarts
+
+from .conftest import tiny_scene
+
+pytestmark = pytest.mark.lammps
+
+
+def short_scene() -> dict:
+    return tiny_scene(name="tiny-heal", t_end=8, dem={"t_settle": 10, "restart_every": 4})
+
+
+class Said(list):
+    """A progress sink that keeps what was said (truthy even while empty)."""
+
+    def __call__(self, text: str) -> None:
+        self.append(text)
+
+    def __bool__(self) -> bool:
+        return True
+
+
+@pytest.fixture(scope="module")
+def reference(tmp_path_factory):
+    out = tmp_path_factory.mktemp("reference")
+    run_scene(short_scene(), out, progress=Said())
+    return out
+
+
+def truncate(path) -> None:
+    text = path.read_bytes()
+    path.write_bytes(text[: len(text) // 2])
+
+
+def copy_of(reference, tmp_path):
+    out = tmp_path / "run"
+    shutil.copytree(reference, out)
+    return out
+
+
+def test_a_truncated_setup_is_set_aside_and_the_run_rebuilt(reference, tmp_path):
+    out = tmp_path / "run"
+    generate(__import__("chute_core").load_scene(short_scene()), out, say=Said())
+    truncate(out / "dem_setup.json")
+    said = Said()
+    record = run_scene(short_scene(), out, progress=said)
+    assert record["status"] == "complete"
+    assert (out / "dem_setup.json.corrupt").is_file() and json.loads((out / "dem_setup.json").read_text())
+    assert any("dem_setup.json is unreadable" in line for line in said)
+    assert (out / "timeseries.csv").read_text() == (reference / "timeseries.csv").read_text()
+
+
+@pytest.mark.parametrize("broken", [("run.json",), ("run.json", "costs.json")])
+def test_a_truncated_record_or_ledger_is_set_aside_and_rebuilt(reference, tmp_path, broken):
+    out = copy_of(reference, tmp_path)
+    (out / "profiles.csv").unlink()  # the run is not complete without its contract
+    earlier = json.loads((out / "run.json").read_text())
+    for name in broken:
+        truncate(out / name)
+    said = Said()
+    record = run_scene(short_scene(), out, progress=said)
+    assert record["status"] == "complete" and json.loads((out / "run.json").read_text())["status"] == "complete"
+    for name in broken:
+        assert (out / f"{name}.corrupt").is_file() and any(f"{name} is unreadable" in line for line in said)
+    if broken == ("run.json",):  # the ledger still holds the earlier attempt's cost
+        assert record["wall_s"] >= earlier["wall_s"]
+    assert (out / "profiles.csv").read_text() == (reference / "profiles.csv").read_text()
+
+
+def test_a_corrupt_settled_state_is_set_aside_and_settled_again_to_the_same_run(reference, tmp_path):
+    out = copy_of(reference, tmp_path)
+    for path in flow_restarts(out):
+        path.unlink()
+    for name in ("run.json", "costs.json", "profiles.csv", "timeseries.csv", "profiles.chunk", "timeseries.dat"):
+        (out / name).unlink(missing_ok=True)
+    truncate(out / "settled.restart")
+    said = Said()
+    record = run_scene(short_scene(), out, progress=said)
+    assert record["status"] == "complete" and (out / "settled.restart.corrupt").is_file()
+    assert any("settled.restart is unreadable" in line and "settling again" in line for line in said)
+    for name in ("profiles.csv", "timeseries.csv"):
+        assert (out / name).read_text() == (reference / name).read_text()
+
+
+def test_a_killed_attempt_is_recorded_as_interrupted_and_resumed(reference, tmp_path):
+    out = copy_of(reference, tmp_path)
+    (out / "profiles.csv").unlink()
+    dead = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"], capture_output=True,
+                          text=True, check=True)
+    record = json.loads((out / "run.json").read_text())
+    (out / "run.json").write_text(json.dumps({**record, "status": "running", "pid": int(dead.stdout)}))
+    said = Said()
+    final = run_scene(short_scene(), out, progress=said)
+    assert any("ended without a word (killed)" in line for line in said)
+    assert final["status"] == "complete"
+
+
+def test_a_second_runner_in_the_same_folder_is_refused(reference, tmp_path):
+    out = copy_of(reference, tmp_path)
+    (out / "profiles.csv").unlink()
+    sleeper = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(60)"])
+    try:
+        record = json.loads((out / "run.json").read_text())
+        (out / "run.json").write_text(json.dumps({**record, "status": "running", "pid": sleeper.pid}))
+        with pytest.raises(Exception, match="another runner"):
+            run_scene(short_scene(), out, progress=Said())
+    finally:
+        sleeper.kill()
+        sleeper.wait()
