@@ -3,7 +3,9 @@
 Each row is one (model, quantity), scored in the norms of chute_workflow.comparison. DEM wall
 and CPU seconds are the run record's, at least LAMMPS's own loop time (times ranks and threads
 for CPU); the model's, and dem_benchmark_wall_s (the last attempt only), are Snakemake's
-benchmark files.
+benchmark files. dem_t_end, dem_steady, dem_drift_L, dem_drift_S: how long the DEM ran and
+whether it reached its steady state by the criterion of chute_core.steady (each species' ycom
+drift over the final window at most 0.005 h).
 """
 import json
 from pathlib import Path
@@ -11,6 +13,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from chute_core.steady import steady_state
 from chute_workflow.comparison import MODELS, NORMS, QUANTITIES, base_offset, layer_height, scene_errors
 
 
@@ -43,9 +46,20 @@ def cost_columns(files, model):
     return record
 
 
+def dem_steadiness(files: dict) -> dict:
+    """DEM run length and steady state (chute_core.steady); empty without DEM."""
+    if "dem_timeseries" not in files:
+        return {}
+    series = pd.read_csv(files["dem_timeseries"])
+    found = steady_state(series["t"], series["ycom_L"], series["ycom_S"], layer_height(pd.read_csv(files["dem_profiles"])))
+    return {"dem_t_end": found["t_end"], "dem_steady": found["steady"], "dem_drift_L": found["drift_L"],
+            "dem_drift_S": found["drift_S"]}
+
+
 def compare(scene: str, files: dict) -> pd.DataFrame:
     rows = []
     have_dem = "dem_profiles" in files
+    steadiness = dem_steadiness(files)
     for model in MODELS:
         if f"{model}_profiles" not in files:
             continue
@@ -62,11 +76,11 @@ def compare(scene: str, files: dict) -> pd.DataFrame:
             error, noise, points = found[quantity]
             rows.append(dict(scene=scene, model=model, quantity=quantity, norm=NORMS[quantity], error=error,
                              dem_noise=noise, points=points, layer_height=height,
-                             base_offset=offset if have_dem else np.nan, **costs))
+                             base_offset=offset if have_dem else np.nan, **costs, **steadiness))
     if not rows:  # DEM-only scene: costs, no error
         rows.append(dict(scene=scene, model="", quantity="", norm="", error=np.nan, dem_noise=np.nan,
                          points=0, layer_height=layer_height(pd.read_csv(files["dem_profiles"])),
-                         **cost_columns(files, "continuum")))
+                         **cost_columns(files, "continuum"), **steadiness))
     return pd.DataFrame(rows)
 
 

@@ -13,6 +13,9 @@ seed-to-seed noise of one run (dem_noise.csv: RMS difference of two seeds / sqrt
 pair named in seed_noise_from: the scene's own pair where it has one, else the first pair
 measured, applied to the other mixtures as an estimate; empty for checks and where no pair
 was measured.
+t_end is the DEM run's length and steady whether it reached its steady state (chute_core.steady:
+each species' ycom drift over the final 20 % of the run, at least 100 time units, at most 0.005 h,
+the seed-to-seed noise of ycom); errors are over the whole run, transient and steady part alike.
 """
 import logging
 
@@ -78,7 +81,8 @@ def validation_table(metrics: pd.DataFrame, roles: dict, size_ratios: dict, nois
             goal=("ycom_error <= 0.03" if role == "held_back" and size_ratios[scene] <= 2 else ""),
             goal_met=(bool(ycom <= GOAL_YCOM) if role == "held_back" and size_ratios[scene] <= 2 else None),
             dem_wall_s=two_way["dem_wall_s"], dem_cpu_s=two_way["dem_cpu_s"], dem_atoms=two_way["dem_atoms"],
-            dem_box=two_way["dem_box"], continuum_wall_s=two_way["continuum_wall_s"],
+            dem_box=two_way["dem_box"], t_end=two_way.get("dem_t_end", np.nan),
+            steady=two_way.get("dem_steady", np.nan), continuum_wall_s=two_way["continuum_wall_s"],
             continuum_cells=two_way["continuum_cells"],
         ))
     order = {"training": 0, "replica": 1, "held_back": 2, "check": 3}
