@@ -36,7 +36,3 @@ def mobility(phi, eta, size_ratio: float, theta: float, p: Parameters):
     return mass_over_pi_d * math.cos(theta) * alpha(phi, size_ratio, theta, p) / (
         drag_coefficient(phi, p.c) * eta)
 
-
-def segregation_velocity(f_large, phi, eta, size_ratio: float, theta: float, p: Parameters):
-    """v_seg of the large species (for output and checks)."""
-    return mobility(phi, eta, size_ratio, theta, p) * (1.0 - f_large) * (1.0 + p.k * f_large)

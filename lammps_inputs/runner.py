@@ -21,7 +21,9 @@ from pathlib import Path
 from typing import Callable
 
 from chute_core.contract import read_json_state, write_run_json
+from chute_core.layer import layer_height
 from chute_core.scene import Scene, load_scene
+from chute_core.steady import steady_state
 
 from .binning import bin_outputs, slip, write_contract
 from .generate import INPUT_FILES, SETUP_FILE, generate, scene_fingerprint
@@ -368,6 +370,8 @@ def run_scene(scene_source, out_dir: str | Path, threads: int = 1, mpi: int = 1,
             first = profiles[profiles["t"] == profiles["t"].min()]
             top_edge = float(first["y"].max() + setup["bins"]["width"] / 2.0)  # the free surface
             record.update(slip(profiles), layer_height_first_window=top_edge)
+            height = layer_height(profiles["t"], profiles["y"], profiles["phi"])
+            record["steady_state"] = steady_state(series["t"], series["ycom_L"], series["ycom_S"], height)
             if not raw_only:
                 write_contract(out, profiles, series)
     except BaseException as err:  # SIGTERM and Ctrl-C too: never left looking complete

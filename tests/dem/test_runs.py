@@ -59,6 +59,8 @@ def test_run_records_composition_and_writes_the_contract(lnb_run):
     # the profile's solid content matches the particles placed (each sphere's volume spread over bins)
     per_area = (first["phi"] * read_setup(out)["bins"]["width"]).sum()
     assert per_area == pytest.approx(record["solid_volume_per_area"], rel=0.1)
+    # still segregating at t = 40, and shorter than the final window anyway: not steady
+    assert record["steady_state"]["steady"] is False and record["steady_state"]["window"] == 100.0
 
 
 def test_particle_count_is_conserved_and_the_base_never_moves(lnb_run):
