@@ -4,7 +4,7 @@
 
 For each case of benchmarks/stability_scenes.yaml (the reference case with changes) it
 solves the scene at N cells and at 2N cells and records: completed or the failure reason,
-status (ok / at_rest / no_steady_state / failed), relative conservation error of the large
+status (steady / transient / at_rest / no_steady_state / stopped / failed), relative conservation error of the large
 solid volume, min and max f_L over all steps, NaN check of every output, steps, rejected
 steps, Jacobian evaluations, wall time (N), and the N-vs-2N differences
   diff_f     max over output times of the RMS over cells of |f_N - R f_2N|, R the
@@ -72,7 +72,7 @@ def run_case(name: str, what: str, scene: dict) -> dict:
     rec = coarse.record
     finite = all(np.all(np.isfinite(v)) for v in list(coarse.profiles.values()) + list(coarse.timeseries.values()))
     row = dict(case=name, what=what, status=rec["status"], completed=rec["completed"],
-               message=rec["message"] if rec["status"] != "ok" else "", cells=rec["cells"],
+               message=rec["message"] if rec["status"] not in ("steady", "transient") else "", cells=rec["cells"],
                t_end=scene["t_end"], t_reached=rec["t_reached"], wall_s=rec["wall_s"],
                wall_s_2N=fine.record["wall_s"], status_2N=fine.record["status"],
                t_reached_2N=fine.record["t_reached"],

@@ -7,9 +7,11 @@ DEM-only additions, after the contract columns (readers select columns by name):
 profiles.csv    sigma_yy (vertical normal stress, positive in compression, like P)
 diffusion.csv   one row per (y, tau), where the scene sets dem.diffusion_from: y, tau, msd_y, count
 
-A column a source cannot provide is left empty (NaN), never invented. Files are
-written to a temporary name and renamed, so a failed job never leaves a file
-that looks complete.
+A column a source cannot provide is left empty (NaN), never invented. Numbers are
+written as %.8g by a vectorised formatter (``csv_text``), the text of printf's %.8g;
+the writers take a DataFrame or a mapping of column names to arrays (or a scalar, e.g.
+the source). Files are written to a temporary name and renamed, so a failed job never
+leaves a file that looks complete.
 """
 from __future__ import annotations
 
@@ -17,6 +19,10 @@ import json
 import os
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Mapping
+
+import numpy as np
+
+from .csv_text import csv_chunks
 
 if TYPE_CHECKING:  # the writers take DataFrames but never need pandas imported themselves
     import pandas as pd
@@ -28,13 +34,28 @@ DIFFUSION_COLUMNS = ("y", "tau", "msd_y", "count")
 SOURCES = ("dem", "continuum")
 
 
-def _conform(frame: pd.DataFrame, columns: tuple[str, ...], what: str) -> pd.DataFrame:
-    unknown = set(frame.columns) - set(columns)
+def _columns(frame: Mapping[str, Any] | pd.DataFrame, columns: tuple[str, ...], what: str) -> list[np.ndarray]:
+    """The contract's columns of a DataFrame or a mapping of names to arrays or scalars, as
+    equal-length numpy arrays; a contract column the frame lacks is all NaN (written empty)."""
+    unknown = set(frame.keys()) - set(columns)
     if unknown:
         raise ValueError(f"{what}: columns {sorted(unknown)} are not in the data contract {columns}")
-    if "source" not in frame or not frame["source"].isin(SOURCES).all():
+    given = {name: np.asarray(frame[name]) for name in columns if name in frame.keys()}
+    rows = max((v.size for v in given.values() if v.ndim), default=0)
+    out = [np.broadcast_to(given[name], (rows,)) if name in given else np.full(rows, np.nan) for name in columns]
+    return out
+
+
+def _write_csv(frame, path: str | Path, columns: tuple[str, ...], what: str) -> None:
+    values = _columns(frame, columns, what)
+    if "source" in columns and not np.isin(values[columns.index("source")], SOURCES).all():
         raise ValueError(f"{what}: column 'source' must be one of {SOURCES}")
-    return frame.reindex(columns=list(columns))
+
+    def write(tmp: Path) -> None:
+        with open(tmp, "wb") as handle:
+            for chunk in csv_chunks(columns, values):
+                handle.write(chunk)
+    _replace_atomically(Path(path), write)
 
 
 def _replace_atomically(path: Path, write) -> None:
@@ -47,23 +68,20 @@ def _replace_atomically(path: Path, write) -> None:
         tmp.unlink(missing_ok=True)
 
 
-def write_profiles(frame: pd.DataFrame, path: str | Path, columns: tuple[str, ...] = PROFILE_COLUMNS) -> None:
+def write_profiles(frame, path: str | Path, columns: tuple[str, ...] = PROFILE_COLUMNS) -> None:
     """profiles.csv with the contract columns (DEM: DEM_PROFILE_COLUMNS, the contract's and its own)."""
-    frame = _conform(frame, columns, "profiles")
-    _replace_atomically(Path(path), lambda tmp: frame.to_csv(tmp, index=False, float_format="%.8g"))
+    _write_csv(frame, path, columns, "profiles")
 
 
-def write_timeseries(frame: pd.DataFrame, path: str | Path) -> None:
-    frame = _conform(frame, TIMESERIES_COLUMNS, "timeseries")
-    _replace_atomically(Path(path), lambda tmp: frame.to_csv(tmp, index=False, float_format="%.8g"))
+def write_timeseries(frame, path: str | Path) -> None:
+    _write_csv(frame, path, TIMESERIES_COLUMNS, "timeseries")
 
 
-def write_diffusion(frame: pd.DataFrame, path: str | Path) -> None:
+def write_diffusion(frame, path: str | Path) -> None:
     """diffusion.csv (DEM only): vertical mean-square displacement per height bin and lag."""
-    if set(frame.columns) != set(DIFFUSION_COLUMNS):
-        raise ValueError(f"diffusion: columns {sorted(frame.columns)} are not {DIFFUSION_COLUMNS}")
-    _replace_atomically(Path(path), lambda tmp: frame[list(DIFFUSION_COLUMNS)].to_csv(
-        tmp, index=False, float_format="%.8g"))
+    if set(frame.keys()) != set(DIFFUSION_COLUMNS):
+        raise ValueError(f"diffusion: columns {sorted(frame.keys())} are not {DIFFUSION_COLUMNS}")
+    _write_csv(frame, path, DIFFUSION_COLUMNS, "diffusion")
 
 
 def write_run_json(record: Mapping[str, Any], path: str | Path) -> None:

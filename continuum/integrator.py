@@ -41,7 +41,11 @@ ERROR_CONST = KAPPA * GAMMA + 1.0 / np.arange(1, MAX_ORDER + 2)
 
 
 class IntegrationError(RuntimeError):
-    """The integrator could not continue (step size underflow, non-finite values, limits)."""
+    """The integrator could not continue (step size underflow, non-finite values, step limit)."""
+
+
+class WallLimitReached(IntegrationError):
+    """The wall-clock limit was reached: the run is stopped, not failed."""
 
 
 @dataclass
@@ -82,7 +86,9 @@ class BandedBDF:
 
     jacobian(t, y) -> (3 bw + 1, n) LAPACK gbtrf storage, A[i, j] at [2 bw + i - j, j].
     ``run`` calls on_samples(times, states (k, n), first_index) for the sorted sample times,
-    on_step(t, y) after each accepted step and progress(t) for a progress display.
+    on_step(t, y) after each accepted step, on_interval(t_old, t, interpolant) with the
+    step's interpolating polynomial (interpolant(times) -> states (k, n) on [t_old, t])
+    and progress(t) for a progress display.
     """
 
     def __init__(self, rhs: Callable, jacobian: Callable, bandwidth: int, rtol: float, atol,
@@ -130,7 +136,7 @@ class BandedBDF:
         return converged, k + 1, y, d
 
     def run(self, t0, y0, t_end, sample_times=(), on_samples=None, on_step=None, progress=None,
-            wall_limit: float | None = None):
+            wall_limit: float | None = None, on_interval=None):
         st = self.stats
         samples = np.asarray(sample_times, dtype=float)
         t, y = float(t0), np.array(y0, dtype=float)
@@ -153,7 +159,7 @@ class BandedBDF:
             if st.steps + st.rejected_steps >= self.max_steps:
                 raise IntegrationError(f"step limit {self.max_steps} reached at t = {t:g}")
             if wall_limit is not None and time.perf_counter() - started > wall_limit:
-                raise IntegrationError(f"wall-clock limit {wall_limit:g} s reached at t = {t:g}")
+                raise WallLimitReached(f"wall-clock limit {wall_limit:g} s reached at t = {t:g}")
             accepted = False
             while not accepted:
                 if h < 10 * np.spacing(max(abs(t), 1.0)):
@@ -196,7 +202,7 @@ class BandedBDF:
             st.steps += 1
             st.min_step, st.max_step = min(st.min_step, h), max(st.max_step, h)
             equal_steps += 1
-            t, y = t_new, y_new
+            t_old, t, y = t, t_new, y_new
             self.t, self.y = t, y  # last accepted state, kept for a report if a later step fails
             jac_current = False
             diffs[order + 2] = d - diffs[order + 1]
@@ -209,6 +215,8 @@ class BandedBDF:
                     on_samples(samples[next_sample:stop],
                                self._interpolate(samples[next_sample:stop], t, h, order, diffs), next_sample)
                     next_sample = stop
+            if on_interval is not None:
+                on_interval(t_old, t, lambda times: self._interpolate(times, t, h, order, diffs))
             if on_step is not None:
                 on_step(t, y)
             if progress is not None:

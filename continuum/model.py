@@ -15,13 +15,21 @@ agree where phi is uniform, and only the mass form conserves the amount of large
 
 Faces: k = 0 (base: no slip via a mirrored ghost v = -v_0, no species flux),
 k = 1..N-1 (interior), k = N (free surface: tau = 0, no species flux). Every face flux is a
-function of its two neighbouring cells only, so the Jacobian is banded; it is built by
-finite differences of the face fluxes (two colourings per variable), and because the cell
-residual is a difference of face fluxes its columns telescope exactly as the residual does.
+function of the cells k - s .. k + s - 1 only (s = 1, or 2 with the reconstruction below), so
+the Jacobian is banded; it is built by finite differences of the face fluxes (2 s colourings
+per variable), and because the cell residual is a difference of face fluxes its columns
+telescope exactly as the residual does.
 
-The segregation flux is upwinded as  U+ f_lo (1 - f_hi) + U- f_hi (1 - f_lo), times
-(1 + k f_face), with U the mobility of ``segregation_velocity``: no large solid leaves a
-cell with f = 0 or enters a cell with f = 1, which keeps 0 <= f_L <= 1 (first order in dm).
+The segregation flux is  U+ f- (1 - f+) + U- f+ (1 - f-), times (1 + k f_face), with U the
+mobility of ``segregation_velocity`` and f-, f+ the values of f_L at the face from the cell
+below and the cell above (scheme ``continuum.scheme``):
+  upwind  f- = f_lo, f+ = f_hi, the two cell averages: first order in dm;
+  muscl   f-/+ from a linear reconstruction in each cell with the van Leer limited slope
+          s_j = (a |b| + |a| b) / (|a| + |b|), a = f_j - f_j-1, b = f_j+1 - f_j (zero in the
+          bottom and top cells): second order where f_L is smooth, first order at extrema.
+Either way the face values lie between neighbouring cell averages, so no large solid leaves a
+cell with f = 0 or enters one with f = 1 (a cell at an extremum has a flat reconstruction):
+0 <= f_L <= 1 holds, and the flux form conserves sum f dm to round-off.
 """
 from __future__ import annotations
 
@@ -41,6 +49,7 @@ from .parameters import Parameters
 from .segregation_velocity import mobility
 
 FD_STEP = 1e-7  # relative finite-difference step of the Jacobian (about sqrt(machine eps))
+SCHEMES = ("upwind", "muscl")  # segregation flux, see the module docstring
 
 
 @dataclass(frozen=True)
@@ -52,6 +61,7 @@ class Numerics:
     phi_min: float = 0.1     # floor of phi_max - beta I (dilatancy bound near the free surface)
     average: bool = True     # outputs are means of 20 snapshots over (t - 2, t], like DEM
     first_step: float = 1e-3
+    scheme: str = "muscl"    # segregation flux: "muscl" (second order) or "upwind" (first order)
 
 
 @dataclass
@@ -85,7 +95,9 @@ class ChuteModel:
         self.variables = tuple(name for name, on in (("v", solve_momentum), ("f", solve_segregation)) if on)
         self.nvar = len(self.variables)
         self.size = self.nvar * grid.cells
-        self.bandwidth = 2 * self.nvar - 1  # kl = ku in the interleaved ordering
+        # a face flux depends on the cells k - reach .. k + reach - 1
+        self.reach = 2 if (solve_segregation and numerics.scheme == "muscl") else 1
+        self.bandwidth = (self.reach + 1) * self.nvar - 1  # kl = ku in the interleaved ordering
         self.p_faces = grid.pressure(grid.faces[:-1], theta, params.a)  # P > 0 on faces 0..N-1
         self.p_centres = grid.pressure(grid.centres, theta, params.a)
         self.source = np.array([math.sin(theta) if v == "v" else 0.0 for v in self.variables])[:, None]
@@ -166,11 +178,23 @@ class ChuteModel:
             p = self.p
             f_face = 0.5 * (f + f_lower)
             u = mobility(local.phi, local.eta, self.r, self.theta, p)
-            carried = (np.maximum(u, 0.0) * f_lower * (1.0 - f) + np.minimum(u, 0.0) * f * (1.0 - f_lower))
+            below, above = self.face_values(f) if self.reach == 2 else (f_lower, f)
+            carried = (np.maximum(u, 0.0) * below * (1.0 - above) + np.minimum(u, 0.0) * above * (1.0 - below))
             diffusive = local.phi ** 2 * diffusivity(local.gammadot, f_face, self.r, p.b) * (f - f_lower) / dm
             flux = local.phi * carried * (1.0 + p.k * f_face) - diffusive
             out[row, 1:n] = -flux[1:] / dm  # faces 0 and N carry no species flux
         return out
+
+    @staticmethod
+    def face_values(f):
+        """(f from the cell below, f from the cell above) at faces 0..N-1 (face 0 repeats cell 0):
+        the van Leer limited linear reconstruction, flat in the bottom and top cells."""
+        d = np.diff(f)
+        a, b = d[:-1], d[1:]
+        slope = np.zeros_like(f)
+        slope[1:-1] = (a * np.abs(b) + np.abs(a) * b) / (np.abs(a) + np.abs(b) + 1e-300)
+        top, bottom = f + 0.5 * slope, f - 0.5 * slope
+        return np.concatenate([top[:1], top[:-1]]), bottom
 
     def rhs_fields(self, v, f) -> np.ndarray:
         phi_flux = self.face_fluxes(v, f)
@@ -182,32 +206,28 @@ class ChuteModel:
     def jacobian(self, t: float, state: np.ndarray) -> np.ndarray:
         """Banded Jacobian in LAPACK gbtrf storage: shape (3 bw + 1, size), A[i, j] at
         [2 bw + i - j, j]. In one-way mode the prescribed velocity is held fixed."""
-        n, bw = self.grid.cells, self.bandwidth
+        n, bw, reach = self.grid.cells, self.bandwidth, self.reach
         v, f = self.fields(t, state)
         base = self.face_fluxes(v, f)
-        cells = np.arange(n)
+        cells, faces = np.arange(n), np.arange(n + 1)
         ab = np.zeros((3 * bw + 1, self.size))
         for a, name in enumerate(self.variables):
             x = v if name == "v" else f
             step = FD_STEP * (1.0 + np.abs(x))
-            for parity in (0, 1):
-                mask = cells % 2 == parity
-                bumped = x + np.where(mask, step, 0.0)
+            for colour in range(2 * reach):
+                bumped = x + np.where(cells % (2 * reach) == colour, step, 0.0)
                 d_phi = (self.face_fluxes(bumped, f) if name == "v" else self.face_fluxes(v, bumped)) - base
-                # face k has neighbours k - 1 (below) and k (above); exactly one is bumped
-                per_cell = step[mask]
-                above = d_phi[:, :n][:, mask] / per_cell        # face k = j, bumped cell j above it
-                below = d_phi[:, 1:][:, mask] / per_cell        # face k = j + 1, bumped cell j below it
-                j = cells[mask]
+                # face k depends on cells k - reach .. k + reach - 1: exactly one of them is bumped
+                j = faces - reach + (colour - (faces - reach)) % (2 * reach)
+                ok = (j >= 0) & (j < n)
+                k, j = faces[ok], j[ok]
                 col = j * self.nvar + a
                 for b in range(self.nvar):
-                    # row (j, b) gets below - above from cell j itself
-                    self._add(ab, j * self.nvar + b, col, below[b] - above[b])
-                    # row (j - 1, b): face j is its upper face (+); row (j + 1, b): face j + 1 its lower (-)
-                    has_lower = j >= 1
-                    self._add(ab, (j[has_lower] - 1) * self.nvar + b, col[has_lower], above[b][has_lower])
-                    has_upper = j <= n - 2
-                    self._add(ab, (j[has_upper] + 1) * self.nvar + b, col[has_upper], -below[b][has_upper])
+                    deriv = d_phi[b, k] / step[j]
+                    # face k is the upper face of cell k - 1 (+) and the lower face of cell k (-)
+                    upper, lower = k >= 1, k <= n - 1
+                    self._add(ab, (k[upper] - 1) * self.nvar + b, col[upper], deriv[upper])
+                    self._add(ab, k[lower] * self.nvar + b, col[lower], -deriv[lower])
         return ab
 
     def _add(self, ab, rows, cols, values):

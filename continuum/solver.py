@@ -3,12 +3,18 @@
 ``solve(scene)`` returns a ``Solution`` (arrays); ``run_scene(scene, out_dir)`` also writes
 profiles.csv, timeseries.csv and run.json (data contract, source = "continuum").
 
-Regimes, decided before solving from mu_target = tan(theta) / (1 - a tan(theta)):
+Status of a run (run.json ``status``). The friction regime is decided before solving from
+mu_target = tan(theta) / (1 - a tan(theta)):
   mu_target <= mu_s   below yield: the layer stays at rest (creep at the scale eps), no
                       segregation equation is solved (no shear, so no flux)              -> "at_rest"
   mu_target >= mu_m   no friction can balance gravity: no steady state, the layer
                       accelerates (reported, with a warning; the run still completes) -> "no_steady_state"
-  otherwise           "ok"; "failed" (with the reason) if the integrator cannot continue.
+  otherwise, from the outputs, by the steady-state criterion of ``steady_state``:
+                      "steady" (steady by t_end) or "transient" (still changing at t_end).
+  "stopped"  the wall-clock limit (continuum.wall_limit_s, default 1800 s) was reached: the
+             outputs up to then are written; "failed" if the integrator could not continue.
+Before solving, the memory the outputs will take (outputs x cells x 8 fields x 8 bytes) is
+checked against continuum.memory_limit_gb (default 4): a scene above it is refused.
 """
 from __future__ import annotations
 
@@ -20,23 +26,28 @@ from pathlib import Path
 from typing import Any, Callable, Mapping
 
 import numpy as np
-import pandas as pd
-from scipy import sparse
 
 from chute_core.contract import write_profiles, write_run_json, write_timeseries
+from .averaging import WINDOW, WindowMeans
 from .grid import MassGrid
 from .initial import initial_state
-from .integrator import BandedBDF, IntegrationError
-from .model import ChuteModel, Numerics
+from .integrator import BandedBDF, IntegrationError, WallLimitReached
+from .model import SCHEMES, ChuteModel, Numerics
 from .parameters import Parameters, parameters_for
 from .prescribed import PrescribedVelocity
 from chute_core.scene import Scene, SceneError, load_scene
 
-AVERAGE_WINDOW = 2.0     # time units, as DEM's fix ave/chunk windows and the paper
-AVERAGE_SNAPSHOTS = 20
 PROFILE_FIELDS = ("y", "f_L", "v_x", "phi", "P", "tau", "I", "gammadot")
-NUMERIC_KEYS = ("cells", "rtol", "atol", "eps", "phi_min", "average", "first_step",
-                "solid_volume_per_area", "prescribed_velocity", "max_steps", "wall_limit_s")
+SERIES_FIELDS = ("ycom_L", "ycom_S", "v_avg")
+NUMERIC_KEYS = ("cells", "rtol", "atol", "eps", "phi_min", "average", "first_step", "scheme",
+                "solid_volume_per_area", "prescribed_velocity", "max_steps", "wall_limit_s",
+                "memory_limit_gb")
+WALL_LIMIT_S = 1800.0    # default continuum.wall_limit_s: a run longer than this is stopped
+MEMORY_LIMIT_GB = 4.0    # default continuum.memory_limit_gb: output arrays above this are refused
+# Steady state: over the last STEADY_SPAN of the simulated time (at least two outputs), ycom of
+# each species stays within STEADY_YCOM of the layer height of its final value and v_avg within
+# STEADY_VAVG of its final value (relative).
+STEADY_SPAN, STEADY_YCOM, STEADY_VAVG = 0.1, 1e-3, 1e-3
 
 
 @dataclass
@@ -67,15 +78,18 @@ def numerics_for(scene: Scene) -> tuple[Numerics, dict[str, Any]]:
         "solid_volume_per_area": (_positive, "solid_volume_per_area > 0, in d"),
         "max_steps": (lambda x: isinstance(x, int) and x > 0, "a positive integer"),
         "wall_limit_s": (_positive, "wall_limit_s > 0"),
+        "memory_limit_gb": (_positive, "memory_limit_gb > 0"),
+        "scheme": (lambda x: x in SCHEMES, " or ".join(SCHEMES)),
     }
     for key, value in raw.items():
         if key in checks and not checks[key][0](value):
             raise SceneError(f"scene '{scene.name}': field 'continuum.{key}' = {value!r} is out of "
                              f"range (allowed: {checks[key][1]})")
-    numerics = Numerics(**{k: (float(v) if k not in ("cells", "average") else v)
+    numerics = Numerics(**{k: (float(v) if k not in ("cells", "average", "scheme") else v)
                            for k, v in raw.items() if k in Numerics.__dataclass_fields__})
-    options = {k: raw[k] for k in ("solid_volume_per_area", "prescribed_velocity", "max_steps",
-                                    "wall_limit_s") if k in raw}
+    options = {"wall_limit_s": WALL_LIMIT_S, "memory_limit_gb": MEMORY_LIMIT_GB}
+    options.update({k: raw[k] for k in ("solid_volume_per_area", "prescribed_velocity", "max_steps",
+                                         "wall_limit_s", "memory_limit_gb") if k in raw})
     return numerics, options
 
 
@@ -101,19 +115,6 @@ def output_times(scene: Scene) -> np.ndarray:
     return scene.output_every * np.arange(count + 1)
 
 
-def _snapshots(times: np.ndarray, average: bool) -> tuple[np.ndarray, np.ndarray]:
-    """(sample times, index of the output each belongs to), sorted by time."""
-    if not average:
-        return times, np.arange(len(times))
-    offsets = AVERAGE_WINDOW * (np.arange(1, AVERAGE_SNAPSHOTS + 1) / AVERAGE_SNAPSHOTS - 1.0)
-    samples = times[:, None] + offsets[None, :]
-    owner = np.broadcast_to(np.arange(len(times))[:, None], samples.shape)
-    keep = samples >= -1e-12
-    samples, owner = np.maximum(samples[keep], 0.0), owner[keep]
-    order = np.argsort(samples, kind="stable")
-    return samples[order], owner[order]
-
-
 def build_model(scene: Scene, params: Parameters, numerics: Numerics,
                 options: Mapping[str, Any]) -> tuple[ChuteModel, np.ndarray]:
     """The model and its initial state for a scene."""
@@ -136,47 +137,44 @@ def build_model(scene: Scene, params: Parameters, numerics: Numerics,
     return model, model.join(**{k: fields0[k] for k in model.variables})
 
 
-class _Accumulator:
-    """Sums of the derived profiles and time series of the snapshots, per output."""
+def output_memory_gb(scene: Scene, cells: int) -> float:
+    """Memory of the output arrays: outputs x cells x profile fields x 8 bytes, in GB."""
+    return len(output_times(scene)) * cells * len(PROFILE_FIELDS) * 8 / 1e9
 
-    def __init__(self, model: ChuteModel, count: int):
-        self.model = model
-        n = model.grid.cells
-        self.sums = {name: np.zeros((count, n)) for name in PROFILE_FIELDS}
-        self.series = {name: np.zeros(count) for name in ("ycom_L", "ycom_S", "v_avg")}
-        self.counts = np.zeros(count)
 
-    def add(self, times, states, owner):
-        """Add a batch of snapshots (k, n) belonging to outputs ``owner`` (k,)."""
-        model = self.model
+def derived_outputs(model: ChuteModel) -> Callable[[np.ndarray, np.ndarray], dict[str, np.ndarray]]:
+    """evaluate(times, states) -> the profiles (k, N) and time series (k,) of a stack of states."""
+    def evaluate(times, states):
         v, f = model.fields_batch(times, states)
         local = model.centre_state(v, f)
         y = model.grid.heights(local.phi)[1]
-        values = {"y": y, "f_L": f, "v_x": v, "phi": local.phi,
-                  "P": np.broadcast_to(model.p_centres, v.shape), "tau": np.abs(local.tau),
-                  "I": local.inertial, "gammadot": local.gammadot}
-        first = int(owner.min())
-        rows = owner - first
-        # summing matrix: output row <- its snapshots (np.add.at is far slower on 2-D data)
-        collect = sparse.csr_matrix((np.ones(len(rows)), (rows, np.arange(len(rows)))),
-                                    shape=(int(rows.max()) + 1, len(rows)))
-        span = slice(first, first + collect.shape[0])
-        for name, value in values.items():
-            self.sums[name][span] += collect @ value
         # integral(y phi f dy) = sum(y f dm); the mass-weighted depth mean weights by phi dy = dm
         with np.errstate(invalid="ignore", divide="ignore"):
             series = {"ycom_L": np.sum(y * f, axis=1) / np.sum(f, axis=1),
                       "ycom_S": np.sum(y * (1.0 - f), axis=1) / np.sum(1.0 - f, axis=1),
                       "v_avg": np.mean(v, axis=1)}
-        for name, value in series.items():
-            self.series[name][span] += collect @ value
-        self.counts[span] += collect @ np.ones(len(rows))
+        return {"y": y, "f_L": f, "v_x": v, "phi": local.phi,
+                "P": np.broadcast_to(model.p_centres, v.shape), "tau": np.abs(local.tau),
+                "I": local.inertial, "gammadot": local.gammadot, **series}
+    return evaluate
 
-    def means(self):
-        """Means per output; outputs never reached (failed run) are NaN and dropped by the caller."""
-        c = np.where(self.counts > 0, self.counts, np.nan)
-        return ({k: v / c[:, None] for k, v in self.sums.items()},
-                {k: v / c for k, v in self.series.items()})
+
+def steady_state(times: np.ndarray, series: Mapping[str, np.ndarray], height: float,
+                 segregating: bool) -> dict[str, Any]:
+    """Whether the outputs end steady (criterion: STEADY_* above), and from which output time on."""
+    criterion = (f"over the last {STEADY_SPAN:g} of the run (at least two outputs): |ycom - ycom(end)| <= "
+                 f"{STEADY_YCOM:g} h for each species and |v_avg - v_avg(end)| <= {STEADY_VAVG:g} |v_avg(end)|")
+    if len(times) < 2:
+        return {"reached": False, "since": None, "criterion": criterion}
+    deviation = np.abs(series["v_avg"] - series["v_avg"][-1]) / max(abs(series["v_avg"][-1]), 1e-12) / STEADY_VAVG
+    if segregating:
+        for name in ("ycom_L", "ycom_S"):
+            deviation = np.maximum(deviation, np.abs(series[name] - series[name][-1]) / (height * STEADY_YCOM))
+    outside = np.flatnonzero(deviation > 1.0)
+    since = int(outside[-1]) + 1 if outside.size else 0   # every output from here on meets it
+    reached = since <= len(times) - 2 and times[since] <= (1.0 - STEADY_SPAN) * times[-1]
+    return {"reached": bool(reached), "since": float(times[since]) if reached else None,
+            "criterion": criterion}
 
 
 def solve(scene_or_path: Scene | str | Path | Mapping[str, Any], progress: Callable[[float], None] | None = None,
@@ -189,6 +187,13 @@ def solve(scene_or_path: Scene | str | Path | Mapping[str, Any], progress: Calla
     if numerics.phi_min >= params.phi_max:
         raise SceneError(f"scene '{scene.name}': field 'continuum.phi_min' = {numerics.phi_min} must be "
                          f"below phi_max = {params.phi_max}")
+    times = output_times(scene)
+    memory = output_memory_gb(scene, numerics.cells)
+    if memory > options["memory_limit_gb"]:
+        raise SceneError(f"scene '{scene.name}': the outputs would take {memory:.2g} GB ({len(times)} outputs "
+                         f"x {numerics.cells} cells x {len(PROFILE_FIELDS)} fields), above "
+                         f"continuum.memory_limit_gb = {options['memory_limit_gb']:g}; raise output_every or "
+                         f"lower t_end or continuum.cells (or raise the limit)")
     status, message = regime(scene, params)
     if status == "no_steady_state":
         warn(message)
@@ -197,9 +202,7 @@ def solve(scene_or_path: Scene | str | Path | Mapping[str, Any], progress: Calla
     if abs(f_initial - scene.f_large) > 0.01:
         warn(f"the initial profile holds f_L^T = {f_initial:.4f}, not the scene's f_large = "
              f"{scene.f_large:g}; the profile is used as given")
-    times = output_times(scene)
-    samples, owner = _snapshots(times, numerics.average)
-    acc = _Accumulator(model, len(times))
+    windows = WindowMeans(times, numerics.average, derived_outputs(model))
     bounds = {"f_min": math.inf, "f_max": -math.inf}
 
     def track(t, state):
@@ -208,32 +211,44 @@ def solve(scene_or_path: Scene | str | Path | Mapping[str, Any], progress: Calla
             bounds["f_min"], bounds["f_max"] = min(bounds["f_min"], f.min()), max(bounds["f_max"], f.max())
 
     integrator = BandedBDF(model.rhs, model.jacobian, model.bandwidth, numerics.rtol, numerics.atol,
-                        numerics.first_step, max_steps=options.get("max_steps", 200_000))
+                           numerics.first_step, max_steps=options.get("max_steps", 200_000))
     wall0, cpu0 = time.perf_counter(), time.process_time()
     t_reached, state = 0.0, state0
     track(0.0, state0)
+    windows.start(0.0, state0)
+    stopped = None
     try:
-        t_reached, state = integrator.run(
-            0.0, state0, scene.t_end, samples,
-            on_samples=lambda ts, ys, first: acc.add(ts, ys, owner[first:first + len(ts)]),
-            on_step=track, progress=progress, wall_limit=options.get("wall_limit_s"))
+        t_reached, state = integrator.run(0.0, state0, scene.t_end, on_interval=windows.add, on_step=track,
+                                          progress=progress, wall_limit=options["wall_limit_s"])
+    except WallLimitReached as err:
+        t_reached, state = integrator.t, integrator.y
+        stopped = ("stopped", f"stopped: {err}; the outputs up to t = {t_reached:g} are written")
     except IntegrationError as err:
         t_reached, state = integrator.t, integrator.y
-        status, message = "failed", f"integration failed: {err}"
-        warn(message)
+        stopped = ("failed", f"integration failed: {err}")
+    done, means = windows.means()
     wall, cpu = time.perf_counter() - wall0, time.process_time() - cpu0
-    done = acc.counts > 0
-    profiles, series = acc.means()
-    profiles = {k: v[done] for k, v in profiles.items()}
-    series = {k: v[done] for k, v in series.items()}
+    profiles = {k: means[k] for k in PROFILE_FIELDS}
+    series = {k: means[k] for k in SERIES_FIELDS}
     v_end, f_end = model.fields(t_reached, state)
+    height = float(model.grid.heights(model.centre_state(v_end, f_end).phi)[0][-1])
+    steady = steady_state(times[done], series, height, model.solve_segregation)
+    if stopped is not None:
+        status, message = stopped
+        warn(message)
+    elif status == "ok":
+        status, message = (("steady", "steady flow, steady state reached") if steady["reached"] else
+                           ("transient", "steady flow possible, still changing at t_end"))
     large0 = float(np.sum(model.fields(0.0, state0)[1]) * model.grid.dm)
     large_end = float(np.sum(f_end) * model.grid.dm)
     record = {
         "scene": scene.name, "source": "continuum", "status": status, "message": message,
-        "completed": status != "failed", "t_reached": t_reached,
+        "completed": status not in ("failed", "stopped"), "t_reached": t_reached,
+        "steady_state": steady,
         "parameters": params.as_dict(), "numerics": asdict(numerics),
-        "average": {"enabled": numerics.average, "window": AVERAGE_WINDOW, "snapshots": AVERAGE_SNAPSHOTS},
+        "average": {"enabled": numerics.average, "window": WINDOW,
+                    "rule": "exact mean over (t - 2, t] of the BDF interpolant (3-point Gauss per step piece)"},
+        "memory_gb": memory,
         "equations": {"momentum": model.solve_momentum, "segregation": model.solve_segregation},
         "cells": numerics.cells, "rtol": numerics.rtol, "atol": numerics.atol,
         "solid_volume_per_area": model.grid.solid_volume,
@@ -243,11 +258,11 @@ def solve(scene_or_path: Scene | str | Path | Mapping[str, Any], progress: Calla
         "conservation": {"large_volume_initial": large0, "large_volume_final": large_end,
                          "relative_error": abs(large_end - large0) / large0 if large0 > 0 else 0.0},
         "bounds": {k: (float(v) if math.isfinite(v) else None) for k, v in bounds.items()},
-        "final": {"v_surface": float(v_end[-1]), "height": float(model.grid.heights(
-            model.centre_state(v_end, f_end).phi)[0][-1])},
+        "final": {"v_surface": float(v_end[-1]), "height": height},
     }
     if "prescribed_velocity" in options:
         record["prescribed_velocity"] = str(options["prescribed_velocity"])
+        record["prescribed_smoothing"] = model.prescribed_velocity.smoothing
     return Solution(times[done], profiles, series, record)
 
 
@@ -261,11 +276,9 @@ def run_scene(scene_or_path: Scene | str | Path | Mapping[str, Any], out_dir: st
     out = Path(out_dir)
     solution = solve(scene_or_path, progress=progress, warn=warn)
     k, n = solution.profiles["y"].shape
-    profiles = pd.DataFrame({"source": "continuum", "t": np.repeat(solution.times, n),
-                             **{name: solution.profiles[name].reshape(-1) for name in PROFILE_FIELDS}})
-    series = pd.DataFrame({"source": "continuum", "t": solution.times, **solution.timeseries})
-    write_profiles(profiles, out / "profiles.csv")
-    write_timeseries(series, out / "timeseries.csv")
+    write_profiles({"source": "continuum", "t": np.repeat(solution.times, n),
+                    **{name: solution.profiles[name].reshape(-1) for name in PROFILE_FIELDS}}, out / "profiles.csv")
+    write_timeseries({"source": "continuum", "t": solution.times, **solution.timeseries}, out / "timeseries.csv")
     record = dict(solution.record, outputs=k, files=["profiles.csv", "timeseries.csv", "run.json"])
     write_run_json(record, out / "run.json")
     return record

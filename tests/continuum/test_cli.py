@@ -24,7 +24,7 @@ def test_cli_writes_contract_files(scene_factory, tmp_path, capsys):
     record = json.loads((tmp_path / "out" / "run.json").read_text())
     for key in ("parameters", "numerics", "solver", "wall_s", "cpu_s", "conservation", "status", "cells", "rtol"):
         assert key in record
-    assert record["status"] == "ok" and record["solver"]["jacobian_evaluations"] >= 1
+    assert record["status"] == "transient" and record["solver"]["jacobian_evaluations"] >= 1
     assert "t =" in capsys.readouterr().err   # progress line
 
 

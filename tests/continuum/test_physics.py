@@ -77,16 +77,18 @@ def test_large_near_base_rises(scene_factory):
     assert np.all(np.diff(ycom_s[2:]) < 0) and ycom_s[-1] < ycom_s[0]
 
 
-def test_grid_convergence_first_order_in_f(scene_factory):
-    """The segregation flux is first-order upwind: the error should halve per refinement."""
+@pytest.mark.parametrize("scheme, low, high", [("upwind", 0.8, 1.5), ("muscl", 1.6, 2.6)])
+def test_grid_convergence_order_of_the_segregation_flux(scene_factory, scheme, low, high):
+    """On a smooth case (uniform start), ycom_L converges at first order with the upwind flux
+    and at second order with the limited reconstruction."""
     def final_ycom(cells):
         sol = solve(scene_factory(initial="mixed", t_end=200.0, output_every=200.0,
-                                  continuum={"cells": cells}), **QUIET)
+                                  continuum={"cells": cells, "scheme": scheme}), **QUIET)
         return sol.timeseries["ycom_L"][-1]
-    reference = final_ycom(400)
-    errors = np.array([abs(final_ycom(n) - reference) for n in (25, 50, 100)])
+    reference = final_ycom(320)
+    errors = np.array([abs(final_ycom(n) - reference) for n in (20, 40, 80)])
     orders = np.log2(errors[:-1] / errors[1:])
-    assert np.all(orders > 0.8) and np.all(orders < 2.2), orders
+    assert np.all(orders > low) and np.all(orders < high), orders
 
 
 def test_momentum_grid_convergence_second_order(scene_factory):
@@ -111,27 +113,70 @@ def test_results_do_not_depend_on_eps(scene_factory):
     assert np.abs(runs[0].timeseries["ycom_L"] - runs[1].timeseries["ycom_L"]).max() < 1e-3
 
 
-def test_averaging_is_the_mean_of_20_snapshots(scene_factory):
-    inst = solve(scene_factory(t_end=10.0, output_every=0.1, continuum={"average": False}), **QUIET)
+def test_window_mean_agrees_with_the_20_snapshot_mean(scene_factory):
+    """An averaged output is the mean over (t - 2, t]: it matches a fine trapezoidal mean of
+    instantaneous outputs (1e-5 of the scale; measured 1e-7), and it differs from the former
+    20-snapshot mean (t - 1.9, ..., t) by no more than that first-order rule's own error
+    (up to 2.5 % of v during the start from rest), and by under 3 % everywhere."""
+    inst = solve(scene_factory(t_end=10.0, output_every=0.01, continuum={"average": False}), **QUIET)
     avg = solve(scene_factory(t_end=10.0, output_every=2.0, continuum={"average": True}), **QUIET)
-    window = (inst.times > 8.0 + 1e-9) & (inst.times <= 10.0 + 1e-9)
-    assert window.sum() == 20
-    assert np.allclose(avg.profiles["v_x"][-1], inst.profiles["v_x"][window].mean(axis=0), rtol=1e-6, atol=1e-9)
-    assert np.allclose(avg.profiles["v_x"][0], 0.0)
+    assert np.allclose(avg.profiles["v_x"][0], 0.0) and np.allclose(avg.times, 2.0 * np.arange(6))
+    for k, t in enumerate(avg.times[1:], start=1):
+        inside = (inst.times >= t - 2.0 - 1e-9) & (inst.times <= t + 1e-9)
+        # tau jumps from 0 to mu P within t ~ 1e-3 of the start: the 0.01-spaced reference
+        # cannot resolve that (the step-wise Gauss rule does), so tau is checked from t = 4
+        for name in ("v_x", "f_L", "phi", "y") + (("tau",) if t >= 4 else ()):
+            q = inst.profiles[name][inside]
+            scale = np.abs(q).max()
+            fine = np.trapezoid(q, inst.times[inside], axis=0) / 2.0
+            snapshots = q[10::10]   # t - 1.9, ..., t
+            assert len(snapshots) == 20
+            old = snapshots.mean(axis=0)
+            new = avg.profiles[name][k]
+            assert np.abs(new - fine).max() < 1e-5 * scale, (t, name)
+            assert np.all(np.abs(new - old) <= np.abs(old - fine) + 1e-5 * scale), (t, name)
+            assert np.abs(new - old).max() < 0.03 * scale, (t, name)
+        fine = np.trapezoid(inst.timeseries["ycom_L"][inside], inst.times[inside]) / 2.0
+        assert abs(avg.timeseries["ycom_L"][k] - fine) < 1e-5
 
 
 def test_one_way_mode_reproduces_two_way(scene_factory, tmp_path):
+    """Fed the two-way model's own (window-mean) velocity, the one-way model reproduces its
+    segregation: ycom_L to 0.5 % and f_L to 0.03 (at the sharp early LNB front, t < 10, where
+    the window means hide the start from rest), 0.005 from t = 50 on; data without window
+    noise are not smoothed, and the rebuilt v(t) needs no more steps than the two-way run."""
     from continuum import run_scene
-    two_way = scene_factory(name="two", t_end=300.0, output_every=1.0, continuum={"cells": 40})
-    run_scene(two_way, tmp_path / "two", **QUIET)
-    one_way = scene_factory(name="one", t_end=300.0, output_every=1.0,
+    two_way = scene_factory(name="two", t_end=300.0, output_every=2.0, continuum={"cells": 40})
+    two = run_scene(two_way, tmp_path / "two", **QUIET)
+    one_way = scene_factory(name="one", t_end=300.0, output_every=2.0,
                             continuum={"cells": 40, "prescribed_velocity": str(tmp_path / "two" / "profiles.csv")})
     record = run_scene(one_way, tmp_path / "one", **QUIET)
     assert record["equations"] == {"momentum": False, "segregation": True}
+    assert record["solver"]["steps"] <= two["solver"]["steps"]
+    assert record["prescribed_smoothing"]["residual_rms"] < 1e-3 * 3.0   # v ~ 3 here: barely smoothed
     import pandas as pd
     a = pd.read_csv(tmp_path / "two" / "timeseries.csv")
     b = pd.read_csv(tmp_path / "one" / "timeseries.csv")
-    assert np.abs(a["ycom_L"] - b["ycom_L"]).max() < 2e-3 * a["ycom_L"].max()
-    fa = pd.read_csv(tmp_path / "two" / "profiles.csv")["f_L"].to_numpy()
-    fb = pd.read_csv(tmp_path / "one" / "profiles.csv")["f_L"].to_numpy()
-    assert np.abs(fa - fb).max() < 0.01
+    assert np.abs(a["ycom_L"] - b["ycom_L"]).max() < 5e-3 * a["ycom_L"].max()
+    pa, pb = pd.read_csv(tmp_path / "two" / "profiles.csv"), pd.read_csv(tmp_path / "one" / "profiles.csv")
+    difference = np.abs(pa["f_L"].to_numpy() - pb["f_L"].to_numpy())
+    assert difference.max() < 0.03 and difference[pa["t"].to_numpy() >= 50].max() < 0.005
+
+
+def test_one_way_smoothing_removes_window_noise_only(scene_factory):
+    """DEM-like data: a smooth v(t, y) plus independent window noise. The smoothed field keeps
+    the window means within the noise (discrepancy principle) and is closer to the truth than
+    the data are."""
+    from chute_core.scene import load_scene
+    from continuum.prescribed import PrescribedVelocity
+    rng = np.random.default_rng(4)
+    times, heights = 2.0 * np.arange(1, 101), np.linspace(0.25, 11.75, 24)
+    truth = 3.0 * (1 - np.exp(-times[:, None] / 30.0)) * (heights / 12.0) ** 1.5
+    noisy = truth + rng.normal(0.0, 0.05, truth.shape)
+    field = PrescribedVelocity(times, [heights] * len(times), list(noisy))
+    assert field.smoothing["applied"]
+    assert abs(field.smoothing["residual_rms"] - field.smoothing["noise_sigma"]) < 0.03 * field.smoothing["noise_sigma"]
+    assert 0.03 < field.smoothing["noise_sigma"] < 0.07      # the noise is found, not the trend
+    means = np.array([np.mean([field(t, heights) for t in np.linspace(t - 2, t, 41)[1:]], axis=0)
+                      for t in times[10:]])
+    assert np.sqrt(np.mean((means - truth[10:]) ** 2)) < 0.5 * np.sqrt(np.mean((noisy - truth)[10:] ** 2))

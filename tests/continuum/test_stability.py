@@ -12,7 +12,7 @@ spec = importlib.util.spec_from_file_location("stability_suite", SUITE)
 stability = importlib.util.module_from_spec(spec)
 spec.loader.exec_module(stability)
 
-EXPECTED_STATUS = {"theta15": "at_rest", "theta40": "no_steady_state"}
+EXPECTED_STATUS = {"theta15": ("at_rest",), "theta40": ("no_steady_state",)}
 
 
 @pytest.mark.parametrize("name, what, scene", stability.load_cases(reduced=True),
@@ -20,7 +20,7 @@ EXPECTED_STATUS = {"theta15": "at_rest", "theta40": "no_steady_state"}
 def test_reduced_stability_case(name, what, scene):
     row = stability.run_case(name, what, scene)
     assert row["completed"] and row["finite"]
-    assert row["status"] == EXPECTED_STATUS.get(name, "ok")
+    assert row["status"] in EXPECTED_STATUS.get(name, ("steady", "transient"))
     assert row["conservation_error"] < 1e-12
     if row["f_min"] is not None:   # None: no species equation (at rest, below yield)
         assert row["f_min"] >= -1e-10 and row["f_max"] <= 1 + 1e-10
