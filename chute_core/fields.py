@@ -145,8 +145,12 @@ FIELDS: tuple[Field, ...] = (
     _f("continuum", "prescribed_velocity", "string", "a profiles.csv with t, y, v_x: one-way mode "
        "(velocity from DEM, no momentum equation)", "continuum"),
     _f("continuum", "max_steps", "integer", "stop after this many integrator steps", "continuum", low=1),
-    _f("continuum", "wall_limit_s", "number", "stop after this many seconds of solving", "continuum",
-       unit="s", low=0.0, low_open=True),
+    _f("continuum", "wall_limit_s", "number", "stop after this many seconds of solving (status stopped, "
+       "outputs so far written)", "continuum", default=1800.0, unit="s", low=0.0, low_open=True),
+    _f("continuum", "memory_limit_gb", "number", "refuse a scene whose outputs (outputs x cells x 8 fields "
+       "x 8 bytes) exceed this, before solving", "continuum", default=4.0, unit="GB", low=0.0, low_open=True),
+    _f("continuum", "scheme", "choice", "segregation flux: muscl (second order, limited reconstruction) or "
+       "upwind (first order)", "continuum", default="muscl", choices=("muscl", "upwind")),
     # dem: DEM settings (LAMMPS)
     _f("dem", "box", "pair", "periodic box [Lx, Ly]", "dem", default=[20, 20], unit="d", low=0.0,
        low_open=True, high=200.0, rule="each >= 2 d_L"),

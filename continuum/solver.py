@@ -9,8 +9,9 @@ mu_target = tan(theta) / (1 - a tan(theta)):
                       segregation equation is solved (no shear, so no flux)              -> "at_rest"
   mu_target >= mu_m   no friction can balance gravity: no steady state, the layer
                       accelerates (reported, with a warning; the run still completes) -> "no_steady_state"
-  otherwise, from the outputs, by the steady-state criterion of ``steady_state``:
-                      "steady" (steady by t_end) or "transient" (still changing at t_end).
+  otherwise, from the outputs, by the steady-state criterion of ``chute_core.steady`` (the
+  one DEM and the validation table use: ycom drift over the final 20 % of the run at most
+  0.005 h):           "steady" (steady by t_end) or "transient" (still changing at t_end).
   "stopped"  the wall-clock limit (continuum.wall_limit_s, default 1800 s) was reached: the
              outputs up to then are written; "failed" if the integrator could not continue.
 Before solving, the memory the outputs will take (outputs x cells x 8 fields x 8 bytes) is
@@ -28,6 +29,7 @@ from typing import Any, Callable, Mapping
 import numpy as np
 
 from chute_core.contract import write_profiles, write_run_json, write_timeseries
+from chute_core.steady import steady_state
 from .averaging import WINDOW, WindowMeans
 from .grid import MassGrid
 from .initial import initial_state
@@ -44,10 +46,6 @@ NUMERIC_KEYS = ("cells", "rtol", "atol", "eps", "phi_min", "average", "first_ste
                 "memory_limit_gb")
 WALL_LIMIT_S = 1800.0    # default continuum.wall_limit_s: a run longer than this is stopped
 MEMORY_LIMIT_GB = 4.0    # default continuum.memory_limit_gb: output arrays above this are refused
-# Steady state: over the last STEADY_SPAN of the simulated time (at least two outputs), ycom of
-# each species stays within STEADY_YCOM of the layer height of its final value and v_avg within
-# STEADY_VAVG of its final value (relative).
-STEADY_SPAN, STEADY_YCOM, STEADY_VAVG = 0.1, 1e-3, 1e-3
 
 
 @dataclass
@@ -159,24 +157,6 @@ def derived_outputs(model: ChuteModel) -> Callable[[np.ndarray, np.ndarray], dic
     return evaluate
 
 
-def steady_state(times: np.ndarray, series: Mapping[str, np.ndarray], height: float,
-                 segregating: bool) -> dict[str, Any]:
-    """Whether the outputs end steady (criterion: STEADY_* above), and from which output time on."""
-    criterion = (f"over the last {STEADY_SPAN:g} of the run (at least two outputs): |ycom - ycom(end)| <= "
-                 f"{STEADY_YCOM:g} h for each species and |v_avg - v_avg(end)| <= {STEADY_VAVG:g} |v_avg(end)|")
-    if len(times) < 2:
-        return {"reached": False, "since": None, "criterion": criterion}
-    deviation = np.abs(series["v_avg"] - series["v_avg"][-1]) / max(abs(series["v_avg"][-1]), 1e-12) / STEADY_VAVG
-    if segregating:
-        for name in ("ycom_L", "ycom_S"):
-            deviation = np.maximum(deviation, np.abs(series[name] - series[name][-1]) / (height * STEADY_YCOM))
-    outside = np.flatnonzero(deviation > 1.0)
-    since = int(outside[-1]) + 1 if outside.size else 0   # every output from here on meets it
-    reached = since <= len(times) - 2 and times[since] <= (1.0 - STEADY_SPAN) * times[-1]
-    return {"reached": bool(reached), "since": float(times[since]) if reached else None,
-            "criterion": criterion}
-
-
 def solve(scene_or_path: Scene | str | Path | Mapping[str, Any], progress: Callable[[float], None] | None = None,
           warn: Callable[[str], None] | None = None) -> Solution:
     """Solve a scene and return the (averaged) outputs with the run record."""
@@ -232,12 +212,12 @@ def solve(scene_or_path: Scene | str | Path | Mapping[str, Any], progress: Calla
     series = {k: means[k] for k in SERIES_FIELDS}
     v_end, f_end = model.fields(t_reached, state)
     height = float(model.grid.heights(model.centre_state(v_end, f_end).phi)[0][-1])
-    steady = steady_state(times[done], series, height, model.solve_segregation)
+    steady = steady_state(times[done], series["ycom_L"], series["ycom_S"], height)
     if stopped is not None:
         status, message = stopped
         warn(message)
     elif status == "ok":
-        status, message = (("steady", "steady flow, steady state reached") if steady["reached"] else
+        status, message = (("steady", "steady flow, steady state reached") if steady["steady"] else
                            ("transient", "steady flow possible, still changing at t_end"))
     large0 = float(np.sum(model.fields(0.0, state0)[1]) * model.grid.dm)
     large_end = float(np.sum(f_end) * model.grid.dm)

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 from scipy.integrate import solve_ivp
 
 from continuum.parameters import parameters_for
@@ -26,8 +27,10 @@ def _dense(model, ab):
     return full
 
 
-def test_banded_jacobian_matches_dense_finite_differences(scene_factory):
-    model, y0 = _model(scene_factory, continuum={"cells": 12})
+@pytest.mark.parametrize("scheme, bandwidth", [("upwind", 3), ("muscl", 5)])
+def test_banded_jacobian_matches_dense_finite_differences(scene_factory, scheme, bandwidth):
+    model, y0 = _model(scene_factory, continuum={"cells": 12, "scheme": scheme})
+    assert model.bandwidth == bandwidth
     rng = np.random.default_rng(1)
     state = model.join(v=np.linspace(0.2, 3.0, 12) + 0.1 * rng.random(12), f=rng.uniform(0.1, 0.9, 12))
     reference = np.zeros((model.size, model.size))

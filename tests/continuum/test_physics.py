@@ -180,3 +180,37 @@ def test_one_way_smoothing_removes_window_noise_only(scene_factory):
     means = np.array([np.mean([field(t, heights) for t in np.linspace(t - 2, t, 41)[1:]], axis=0)
                       for t in times[10:]])
     assert np.sqrt(np.mean((means - truth[10:]) ** 2)) < 0.5 * np.sqrt(np.mean((noisy - truth)[10:] ** 2))
+
+
+def test_statuses_say_whether_the_run_reached_steady_state(scene_factory):
+    """A thin mixed layer at r = 1.5 settles within a few hundred time units (status steady by
+    the shared criterion of chute_core.steady); the same run cut at t = 150 is transient."""
+    steady = solve(scene_factory(initial="mixed", layer_height=6.0, t_end=1500.0, output_every=10.0), **QUIET)
+    assert steady.record["status"] == "steady" and steady.record["steady_state"]["steady"]
+    short = solve(scene_factory(initial="lnb", t_end=150.0, output_every=10.0), **QUIET)
+    assert short.record["status"] == "transient" and not short.record["steady_state"]["steady"]
+
+
+def test_wall_limit_stops_the_run_and_keeps_the_outputs_so_far(scene_factory, tmp_path):
+    from continuum import run_scene
+    import pandas as pd
+    import time
+
+    def slow_after_start(t):  # each step past t = 10 takes 0.5 s: the 3 s limit falls mid-run
+        if t > 10.0:
+            time.sleep(0.5)
+    record = run_scene(scene_factory(t_end=2000.0, output_every=2.0, continuum={"wall_limit_s": 3.0}),
+                       tmp_path, progress=slow_after_start, **QUIET)
+    assert record["status"] == "stopped" and not record["completed"] and 0 < record["t_reached"] < 2000
+    series = pd.read_csv(tmp_path / "timeseries.csv")
+    # every window completed before the stop is written, and no window after it
+    assert record["t_reached"] - 2.0 <= series["t"].max() <= record["t_reached"] and len(series) == record["outputs"]
+
+
+def test_memory_guard_refuses_before_solving(scene_factory):
+    from chute_core.scene import SceneError
+    scene = scene_factory(t_end=1e7, output_every=0.5, continuum={"cells": 400})
+    with pytest.raises(SceneError, match="memory_limit_gb"):
+        solve(scene, **QUIET)
+    with pytest.raises(SceneError, match="memory_limit_gb"):
+        solve(scene_factory(t_end=1e4, output_every=2.0, continuum={"cells": 400, "memory_limit_gb": 1e-3}), **QUIET)

@@ -205,9 +205,21 @@ properties:
         type: integer
         minimum: 1
       wall_limit_s:
-        description: stop after this many seconds of solving [s]
+        description: stop after this many seconds of solving (status stopped, outputs so far written)
+          [s]
         type: number
         exclusiveMinimum: 0.0
+      memory_limit_gb:
+        description: refuse a scene whose outputs (outputs x cells x 8 fields x 8 bytes) exceed this,
+          before solving [GB]
+        type: number
+        exclusiveMinimum: 0.0
+      scheme:
+        description: 'segregation flux: muscl (second order, limited reconstruction) or upwind (first
+          order)'
+        enum:
+        - muscl
+        - upwind
   dem:
     description: 'present: run DEM on this scene (section dem)'
     type:
