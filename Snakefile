@@ -6,7 +6,7 @@
 #
 # Stages, one file each in workflow/rules/: dem (generate -> run -> bin),
 # continuum (prepare scene from DEM -> solve, two-way and one-way),
-# compare (per-scene metrics and figures), report (all scenes).
+# compare (per-scene metrics and figures), report (all scenes), sweep (model-only what-if grids).
 
 from snakemake.utils import min_version
 
@@ -25,9 +25,11 @@ include: "workflow/rules/continuum.smk"
 include: "workflow/rules/compare.smk"
 include: "workflow/rules/report.smk"
 include: "workflow/rules/validation.smk"
+include: "workflow/rules/sweep.smk"
 
 
 rule all:
     input:
         final_outputs(),
+        SWEEP_OUTPUTS,
     default_target: True

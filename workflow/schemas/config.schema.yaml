@@ -7,6 +7,13 @@ properties:
     type: array
     items: {type: string}
     minItems: 1
+  sweeps:
+    description: >
+      what-if sweep grids (workflow/sweeps/*.yaml, checked against workflow/schemas/sweep.schema.yaml):
+      each gives results/sweeps/<file stem>/summary.csv, sweep.json and maps/ (python -m continuum.sweep)
+    type: array
+    items: {type: string}
+    default: []
   rheology:
     description: >
       scene files or globs (among `scenes`) of steady monodisperse layers whose bulk DEM
