@@ -22,7 +22,6 @@ profile's to round-off.
 from __future__ import annotations
 
 import numpy as np
-import pandas as pd
 
 from .dilatancy import g_of_f
 from .parameters import Parameters
@@ -49,6 +48,8 @@ def _profile_in_y(scene: Scene):
     if scene.initial.kind == "sigmoid":
         s = scene.initial.sigmoid
         return lambda y: s["f_bottom"] + (s["f_top"] - s["f_bottom"]) / (1.0 + np.exp(-(y - s["y0"]) / s["width"]))
+    import pandas as pd  # only for a profile_csv arrangement: keeps `import continuum` light
+
     table = pd.read_csv(scene.initial.profile_csv)
     if not {"y", "f_L"} <= set(table.columns):
         raise SceneError(f"scene '{scene.name}': field 'initial.profile_csv' = "

@@ -24,7 +24,6 @@ from dataclasses import dataclass
 from typing import Callable
 
 import numpy as np
-from scipy.linalg import lapack
 
 MAX_ORDER = 5
 # scipy uses 4 and a Newton tolerance capped at 0.03. The start from rest, where the
@@ -97,18 +96,20 @@ class BandedBDF:
         self.rtol, self.atol, self.first_step, self.max_steps = rtol, atol, first_step, max_steps
         self.newton_tol = max(10 * np.finfo(float).eps / rtol, min(NEWTON_TOL_CAP, rtol ** 0.5))
         self.stats = Statistics()
+        from scipy.linalg import lapack  # on first use: keeps `import continuum` light
+        self._gbtrf, self._gbtrs = lapack.dgbtrf, lapack.dgbtrs
 
     def _factor(self, jac, c):
         matrix = -c * jac
         matrix[2 * self.bw] += 1.0
-        lu, piv, info = lapack.dgbtrf(matrix, self.bw, self.bw)
+        lu, piv, info = self._gbtrf(matrix, self.bw, self.bw)
         self.stats.lu_decompositions += 1
         if info != 0:
             raise IntegrationError(f"singular Newton matrix (LAPACK dgbtrf info = {info})")
         return lu, piv
 
     def _solve(self, lu, b):
-        return lapack.dgbtrs(lu[0], self.bw, self.bw, b, lu[1])[0]
+        return self._gbtrs(lu[0], self.bw, self.bw, b, lu[1])[0]
 
     def _newton(self, t_new, y_predict, c, psi, lu, scale):
         """Solve y - c F(t_new, y) = y_predict - psi ... in the correction form of scipy."""

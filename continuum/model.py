@@ -59,7 +59,7 @@ class Numerics:
     atol: float = 1e-7
     eps: float = 1e-4        # stress regularisation, in units of gammadot
     phi_min: float = 0.1     # floor of phi_max - beta I (dilatancy bound near the free surface)
-    average: bool = True     # outputs are means of 20 snapshots over (t - 2, t], like DEM
+    average: bool = True     # outputs are means over (t - 2, t], like DEM (continuum.averaging)
     first_step: float = 1e-3
     scheme: str = "muscl"    # segregation flux: "muscl" (second order) or "upwind" (first order)
 

@@ -34,3 +34,13 @@ def test_cli_rejects_bad_scene_before_solving(scene_factory, tmp_path, capsys):
     assert main([str(scene), "--out", str(tmp_path / "out"), "--quiet"]) == 2
     assert "f_large" in capsys.readouterr().err
     assert not (tmp_path / "out").exists()
+
+
+def test_import_continuum_is_light():
+    """`import continuum` loads neither pandas nor scipy nor matplotlib (start-up of the CLI)."""
+    import subprocess
+    import sys
+    code = ("import sys, continuum; print(sorted({m.split('.')[0] for m in sys.modules} & "
+            "{'scipy', 'pandas', 'matplotlib'}))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "[]"
