@@ -108,6 +108,7 @@ def csv_chunks(names: Sequence[str], columns: Sequence[np.ndarray]) -> Iterator[
     rows = len(columns[0]) if columns else 0
     for start in range(0, rows, ROWS_PER_CHUNK):
         texts = [_column_text(column[start:start + ROWS_PER_CHUNK]) for column in columns]
+        texts = [text[:, text.any(axis=0)] for text in texts]   # padding no row uses (less to drop)
         widths = [t.shape[1] + 1 for t in texts]
         line = np.zeros((len(texts[0]), sum(widths)), np.uint8)
         at = 0
