@@ -25,5 +25,7 @@ test: $(VENV)/.installed
 
 bench: $(VENV)/.installed
 	$(PY) benchmarks/continuum_speed.py
+	$(PY) benchmarks/continuum_oneway.py
+	$(PY) benchmarks/continuum_sweep.py
 	$(PY) benchmarks/stability.py
 	$(PY) -m benchmarks.dem_throughput --time 8 --parallel --repeats 3
