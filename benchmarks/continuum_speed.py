@@ -188,7 +188,8 @@ def error_vs_runtime(cells_list, rtols, reference_cells, reference_rtol):
             for rtol in rtols:
                 wall, states, stats, model = run_ours(cells, rtol, scheme)
                 err_f, err_v, err_y = errors(model, states, ref_model, ref_states)
-                rows.append(dict(scheme=scheme, cells=cells, rtol=rtol, wall_s=wall, steps=stats.steps,
+                rows.append(dict(scheme=scheme, cells=cells, rtol=rtol, reference_cells=reference_cells,
+                                 wall_s=wall, steps=stats.steps,
                                  rhs_evaluations=stats.rhs_evaluations,
                                  jacobian_evaluations=stats.jacobian_evaluations,
                                  err_f=err_f, err_v=err_v, err_ycom=err_y))
@@ -217,8 +218,9 @@ def figure(table):
         ax.grid(True, which="both", alpha=0.3)
     axes[1].axhline(0.005, color="grey", lw=0.8, ls=":")
     axes[0].legend(fontsize=8, title="scheme (points: cells)", title_fontsize=8)
+    reference = int(table["reference_cells"].iloc[0]) if "reference_cells" in table else 3200
     fig.suptitle("Continuum model, reference case (r = 1.5, LNB, 25 deg, 24 d, t = 6000): "
-                 "error against a 3200-cell reference", fontsize=10)
+                 f"error against a {reference}-cell reference", fontsize=10)
     fig.savefig(OUT / "continuum_error_vs_runtime.png", dpi=120)
 
 
