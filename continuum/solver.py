@@ -10,8 +10,8 @@ mu_target = tan(theta) / (1 - a tan(theta)):
   mu_target >= mu_m   no friction can balance gravity: no steady state, the layer
                       accelerates (reported, with a warning; the run still completes) -> "no_steady_state"
   otherwise, from the outputs, by the steady-state criterion of ``chute_core.steady`` (the
-  one DEM and the validation table use: ycom drift over the final 20 % of the run at most
-  0.005 h):           "steady" (steady by t_end) or "transient" (still changing at t_end).
+  one DEM and the validation table use: the drift of ycom over the final windows of the run
+  at most 0.005 h): "steady" (steady by t_end) or "transient" (still changing at t_end).
   "stopped"  the wall-clock limit (continuum.wall_limit_s, default 1800 s) was reached: the
              outputs up to then are written; "failed" if the integrator could not continue.
 Before solving, the memory the outputs will take (outputs x cells x 8 fields x 8 bytes) is
