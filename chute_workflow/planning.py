@@ -69,10 +69,10 @@ def check_scene(scene: Scene) -> None:
     has `continuum`, DEM settings and the sphere-count bound where it has `dem`."""
     if scene.continuum is not None:
         from continuum.parameters import parameters_for
-        from continuum.solver import numerics_for
+        from continuum.solver import check_numerics, numerics_for
 
-        parameters_for(scene, warn=lambda message: None)
-        numerics_for(scene)
+        numerics, _ = numerics_for(scene)  # the memory guard too
+        check_numerics(scene, numerics, parameters_for(scene, warn=lambda message: None))
     if scene.dem is not None:
         from lammps_inputs.settings import load_dem_settings
 

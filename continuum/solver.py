@@ -29,12 +29,13 @@ from typing import Any, Callable, Mapping
 import numpy as np
 
 from chute_core.contract import write_profiles, write_run_json, write_timeseries
+from chute_core.fields import check_section
 from chute_core.steady import steady_state
 from .averaging import WINDOW, WindowMeans
 from .grid import MassGrid
 from .initial import initial_state
 from .integrator import BandedBDF, IntegrationError, WallLimitReached
-from .model import SCHEMES, ChuteModel, Numerics
+from .model import ChuteModel, Numerics
 from .parameters import Parameters, parameters_for
 from .prescribed import PrescribedVelocity
 from chute_core.scene import Scene, SceneError, load_scene
@@ -59,40 +60,30 @@ class Solution:
 
 
 def numerics_for(scene: Scene) -> tuple[Numerics, dict[str, Any]]:
-    """Numerics from the scene's ``continuum`` mapping (checked), and the remaining options."""
-    raw = dict(scene.continuum or {})
-    unknown = sorted(set(raw) - set(NUMERIC_KEYS))
-    if unknown:
-        raise SceneError(f"scene '{scene.name}': field 'continuum' has unknown key(s) {unknown} "
-                         f"(known: {', '.join(NUMERIC_KEYS)})")
-    checks = {
-        "cells": (lambda x: isinstance(x, int) and not isinstance(x, bool) and x >= 4, "an integer >= 4"),
-        "rtol": (lambda x: _positive(x) and x < 1, "0 < rtol < 1"),
-        "atol": (_positive, "atol > 0"),
-        "eps": (_positive, "eps > 0"),
-        "phi_min": (lambda x: _positive(x) and x < 1, "0 < phi_min < phi_max"),
-        "average": (lambda x: isinstance(x, bool), "true or false"),
-        "first_step": (_positive, "first_step > 0"),
-        "solid_volume_per_area": (_positive, "solid_volume_per_area > 0, in d"),
-        "max_steps": (lambda x: isinstance(x, int) and x > 0, "a positive integer"),
-        "wall_limit_s": (_positive, "wall_limit_s > 0"),
-        "memory_limit_gb": (_positive, "memory_limit_gb > 0"),
-        "scheme": (lambda x: x in SCHEMES, " or ".join(SCHEMES)),
-    }
-    for key, value in raw.items():
-        if key in checks and not checks[key][0](value):
-            raise SceneError(f"scene '{scene.name}': field 'continuum.{key}' = {value!r} is out of "
-                             f"range (allowed: {checks[key][1]})")
+    """Numerics from the scene's ``continuum`` mapping, checked against the field table
+    (chute_core.fields: unknown keys, types, static ranges), and the remaining options; refuses
+    a scene whose outputs would not fit in continuum.memory_limit_gb, before any work (the
+    workflow calls this when it loads, so the guard holds before any job)."""
+    raw = check_section(scene.continuum or {}, "continuum", scene.name)
     numerics = Numerics(**{k: (float(v) if k not in ("cells", "average", "scheme") else v)
                            for k, v in raw.items() if k in Numerics.__dataclass_fields__})
     options = {"wall_limit_s": WALL_LIMIT_S, "memory_limit_gb": MEMORY_LIMIT_GB}
     options.update({k: raw[k] for k in ("solid_volume_per_area", "prescribed_velocity", "max_steps",
                                          "wall_limit_s", "memory_limit_gb") if k in raw})
+    memory = output_memory_gb(scene, numerics.cells)
+    if memory > options["memory_limit_gb"]:
+        raise SceneError(f"scene '{scene.name}': field 'continuum.memory_limit_gb': the outputs would take "
+                         f"{memory:.2g} GB ({len(output_times(scene))} outputs x {numerics.cells} cells x "
+                         f"{len(PROFILE_FIELDS)} fields), above the limit of {options['memory_limit_gb']:g} GB; "
+                         "raise output_every or lower t_end or continuum.cells (or raise the limit)")
     return numerics, options
 
 
-def _positive(x) -> bool:
-    return isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x) and x > 0
+def check_numerics(scene: Scene, numerics: Numerics, params: Parameters) -> None:
+    """The rule between the numerics and the closure parameters: phi_min < phi_max."""
+    if numerics.phi_min >= params.phi_max:
+        raise SceneError(f"scene '{scene.name}': field 'continuum.phi_min' = {numerics.phi_min} must be "
+                         f"below phi_max = {params.phi_max}")
 
 
 def regime(scene: Scene, params: Parameters) -> tuple[str, str]:
@@ -164,16 +155,8 @@ def solve(scene_or_path: Scene | str | Path | Mapping[str, Any], progress: Calla
     scene = scene_or_path if isinstance(scene_or_path, Scene) else load_scene(scene_or_path)
     params = parameters_for(scene, warn=warn)
     numerics, options = numerics_for(scene)
-    if numerics.phi_min >= params.phi_max:
-        raise SceneError(f"scene '{scene.name}': field 'continuum.phi_min' = {numerics.phi_min} must be "
-                         f"below phi_max = {params.phi_max}")
+    check_numerics(scene, numerics, params)
     times = output_times(scene)
-    memory = output_memory_gb(scene, numerics.cells)
-    if memory > options["memory_limit_gb"]:
-        raise SceneError(f"scene '{scene.name}': the outputs would take {memory:.2g} GB ({len(times)} outputs "
-                         f"x {numerics.cells} cells x {len(PROFILE_FIELDS)} fields), above "
-                         f"continuum.memory_limit_gb = {options['memory_limit_gb']:g}; raise output_every or "
-                         f"lower t_end or continuum.cells (or raise the limit)")
     status, message = regime(scene, params)
     if status == "no_steady_state":
         warn(message)
@@ -228,7 +211,7 @@ def solve(scene_or_path: Scene | str | Path | Mapping[str, Any], progress: Calla
         "parameters": params.as_dict(), "numerics": asdict(numerics),
         "average": {"enabled": numerics.average, "window": WINDOW,
                     "rule": "exact mean over (t - 2, t] of the BDF interpolant (3-point Gauss per step piece)"},
-        "memory_gb": memory,
+        "memory_gb": output_memory_gb(scene, numerics.cells),
         "equations": {"momentum": model.solve_momentum, "segregation": model.solve_segregation},
         "cells": numerics.cells, "rtol": numerics.rtol, "atol": numerics.atol,
         "solid_volume_per_area": model.grid.solid_volume,

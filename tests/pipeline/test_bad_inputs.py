@@ -107,6 +107,8 @@ SCENE_CASES = [
     ("wall-limit-0", changed(continuum={"wall_limit_s": 0}), "continuum.wall_limit_s"),
     ("memory-limit-0", changed(continuum={"memory_limit_gb": 0}), "continuum.memory_limit_gb"),
     ("scheme-unknown", changed(continuum={"scheme": "weno"}), "continuum.scheme"),
+    ("outputs-beyond-memory", changed(t_end=1e6, output_every=2, continuum={"cells": 400}), "continuum.memory_limit_gb"),
+    ("phi-min-above-phi-max", changed(continuum={"phi_min": 0.6}), "continuum.phi_min"),
     ("continuum-unknown", changed(continuum={"stepper": "rk4"}), "continuum.stepper"),
     ("continuum-typo", changed(continuum={"celss": 20}), "continuum.celss"),
     ("prescribed-number", changed(continuum={"prescribed_velocity": 5}), "continuum.prescribed_velocity"),
