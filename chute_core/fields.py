@@ -92,7 +92,12 @@ FIELDS: tuple[Field, ...] = (
     _f("", "output_every", "number", "interval of the outputs (DEM: 2-time-unit window means ending there)",
        "both", default=REQUIRED, unit="(d/g)^1/2", low=0.0, low_open=True,
        rule="<= t_end; a multiple of 0.1 where the scene has dem"),
-    _f("", "params", "mapping", "overrides of closure parameters (section params)", "continuum", default={}),
+    _f("", "closures", "string", "closure set of the model: calibrated (the project's calibration on its "
+       "own DEM) | paper (the paper's values; a = 0, b = 0.04, c = 3, k = 0 where it states none) | the "
+       "path of a calibration.yaml; sets and sources: continuum/README.md", "continuum",
+       default="calibrated", rule="a set name or an existing calibration file (checked by continuum.parameters)"),
+    _f("", "params", "mapping", "overrides of closure parameters (section params), on top of `closures`",
+       "continuum", default={}),
     _f("", "continuum", "mapping", "present: run the model on this scene (section continuum)", "continuum"),
     _f("", "dem", "mapping", "present: run DEM on this scene (section dem)", "dem"),
     # params: closure parameters of the model (defaults and their sources: continuum/parameters.py)

@@ -54,6 +54,7 @@ class Scene:
     t_end: float
     output_every: float
     params: Mapping[str, Any] = field(default_factory=dict)
+    closures: str | None = None  # the model's closure set; None: its default (continuum.parameters)
     continuum: Mapping[str, Any] | None = None
     dem: Mapping[str, Any] | None = None
     source: Path | None = None
@@ -158,7 +159,7 @@ def load_scene(source: str | Path | Mapping[str, Any]) -> Scene:
         name=name, size_ratio=float(values["size_ratio"]), f_large=float(values["f_large"]),
         angle_deg=float(values["angle_deg"]), layer_height=float(values["layer_height"]),
         initial=initial, t_end=t_end, output_every=output_every,
-        params=values.get("params", {}),
+        params=values.get("params", {}), closures=values.get("closures"),
         continuum=values.get("continuum") if "continuum" in raw else None,
         dem=values.get("dem") if "dem" in raw else None, source=path,
     )

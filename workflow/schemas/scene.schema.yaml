@@ -86,8 +86,13 @@ properties:
       t_end; a multiple of 0.1 where the scene has dem)'
     type: number
     exclusiveMinimum: 0.0
+  closures:
+    description: 'closure set of the model: calibrated (the project''s calibration on its own DEM) | paper
+      (the paper''s values; a = 0, b = 0.04, c = 3, k = 0 where it states none) | the path of a calibration.yaml;
+      sets and sources: continuum/README.md (a set name or an existing calibration file (checked by continuum.parameters))'
+    type: string
   params:
-    description: overrides of closure parameters (section params)
+    description: overrides of closure parameters (section params), on top of `closures`
     type:
     - object
     - 'null'
