@@ -13,12 +13,14 @@ amount of material as the DEM layer:
 - for the comparison, the model's base sits at the DEM's displacement height y_b
   (comparison.base_alignment; returned, with the DEM's large fraction, as the alignment
   that the continuum_scene rule writes to alignment.json).
-Calibrated closure parameters (results/validation/calibration.yaml), where configured, are
-added under `params` unless the scene sets them itself. The profile used is written to
-initial_fit.csv beside the scene, with the DEM data.
+Closures (continuum/parameters.py): where the config calibrates, every scene runs on that
+calibration itself (`closures: results/validation/calibration.yaml`), never on the packaged
+copy of an earlier one; a scene that names its own `closures` keeps them, and its `params`
+stay on top. The profile used is written to initial_fit.csv beside the scene, with the DEM data.
 """
 import json
 import logging
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -76,14 +78,23 @@ def no_initial_fit(raw: dict, initial_csv) -> dict:
     return raw
 
 
-def prepare(scene_path, initial_csv, dem_profiles=None, dem_run=None, calibrated=None) -> tuple[dict, dict]:
+def prepare(scene_path, initial_csv, dem_profiles=None, dem_run=None, closures=None,
+            params=None) -> tuple[dict, dict]:
     """The continuum scene as a mapping and its alignment with DEM (empty without DEM); writes
-    the initial profile used to initial_csv."""
+    the initial profile used to initial_csv.
+
+    closures: the closure set to run on unless the scene names its own; params: values added
+    under `params` unless the scene sets them itself."""
     raw = yaml.safe_load(Path(scene_path).read_text())
-    scene = load_scene(scene_path)
     raw["continuum"] = dict(raw.get("continuum") or {})
-    if calibrated:
-        raw["params"] = {**calibrated, **(raw.get("params") or {})}
+    if closures and "closures" in raw:
+        logging.info("the scene names its own closures: %r (not %r)", raw["closures"], closures)
+    elif closures:
+        raw["closures"] = closures
+    if params:
+        raw["params"] = {**params, **(raw.get("params") or {})}
+    # the closures and params the model will run with (rest_heights uses phi_max, a0, a1)
+    scene = replace(load_scene(scene_path), params=raw.get("params") or {}, closures=raw.get("closures"))
     if dem_profiles is None:
         logging.info("continuum-only scene: run as given")
         return no_initial_fit(raw, initial_csv), {}

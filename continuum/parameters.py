@@ -1,39 +1,81 @@
-"""Closure parameters of the model, their defaults and the source of each default.
+"""Closure parameters of the model, the named closure sets and the source of each value.
 
-Names follow the paper and SPEC. A scene overrides any of them under ``params``;
-an unknown name is an error that lists the known ones.
+A run takes its closure values from one closure set, named by the scene key ``closures``,
+then the scene's ``params`` on top (any name below; an unknown name is an error that lists
+the known ones). The sets:
 
-    name     default           source
-    mu_s     tan(20.16 deg)    paper, table SM1 (JFP friction, static)
+    calibrated  (default) the paper set with the values the project's validation campaign
+                measured and fitted on its own DEM: a and b measured on steady monodisperse
+                layers, c fitted on training scenes with a and b frozen. The values and their
+                provenance (DEM runs, training scenes, rheology layers, date, commit) are in
+                ``continuum/closure_sets/calibrated.yaml``, the packaged copy of the committed
+                ``results/validation/calibration.yaml`` that the validation pipeline writes
+                (``workflow/rules/validation.smk``, rule calibrate); a test fails when the two
+                disagree.
+    paper       the values the paper states, and for the four it does not state (a, b, c, k)
+                the placeholders below: the model as it ran before any calibration.
+    PATH        a calibration file written by ``workflow/scripts/calibrate.py`` (relative to
+                the working directory, else to the scene's folder): its values on the paper
+                set. The validation campaign runs its held-back scenes on its own calibration
+                this way, never on the packaged copy of an earlier one.
+
+The closures and the parameters each one takes (one module per closure, equation and symbols
+in its docstring):
+
+    pressure (grid.py)               P = g cos(theta) (1 - a tan(theta)) integral_y^h rho_b dy     a
+    friction (friction.py)           mu(I) = mu_s + (mu_m - mu_s) / (1 + I0 / I)                  mu_s, mu_m, I0
+    dilatancy (dilatancy.py)         phi = g(f_L) (phi_max - beta I),
+                                     g = 1 - (a0 + a1) f + a0 f^2 + a1 f^3                        phi_max, beta, a0, a1
+    diffusivity (diffusivity.py)     D = b |gammadot| d_mix^2                                     b
+    drag (drag.py)                   F = c pi eta d v                                             c
+    segregation velocity             v_seg = m_L g cos(theta) alpha (1 - f_L)(1 + k f_L) / (c pi eta d_L),
+      (segregation_velocity.py)      alpha = [F(r) - 1][1 + (A - B r) tan(theta)],
+                                     F(r) = phi [1 - c1 exp(-r/R1)][1 + c2 exp(-r/R2)]           k, A, B, c1, c2, R1, R2
+
+The paper set, name by name, with the source of each value:
+
+    name     value             source
+    mu_s     tan(20.16 deg)    paper, table SM1 (JFP friction, static; friction.py)
     mu_m     tan(37.65 deg)    paper, table SM1 (JFP friction, limiting)
     I0       0.434             paper, table SM1
-    phi_max  0.59              paper, table SM1 (dilatancy law)
+    phi_max  0.59              paper, table SM1 (dilatancy law; dilatancy.py)
     beta     0.16              paper, table SM1
     a        0.0               NOT in the paper: stress anisotropy P = (1 - a tan theta) * weight;
-                               0 = isotropic; to be measured from DEM (P / sigma_yy)
-    b        0.04              NOT in the paper: D = b gammadot d_mix^2; "values near 0.04 are
-                               common in the literature" (SPEC); to be measured from DEM MSD
-    c        3.0               NOT in the paper: drag coefficient in F = c pi eta d v; 3 is the
-                               Stokes value; placeholder to be fitted on training scenes
-    k        0.0               NOT in the paper: v_seg factor (1 - f_L)(1 + k f_L); 0 gives the
-                               plain (1 - f_L) form; placeholder to be fitted on training scenes
+                               0 = isotropic placeholder; calibrated: measured from DEM P / sigma_yy
+    b        0.04              NOT in the paper: D = b gammadot d_mix^2 (diffusivity.py); "values
+                               near 0.04 are common in the literature" (SPEC); calibrated: measured
+                               from the DEM vertical mean-square displacement
+    c        3.0               NOT in the paper: drag coefficient in F = c pi eta d v (drag.py); 3 is
+                               the Stokes value; calibrated: fitted on the training scenes
+    k        0.0               NOT in the paper: v_seg factor (1 - f_L)(1 + k f_L)
+                               (segregation_velocity.py); 0 gives the plain (1 - f_L) form; fitted
+                               only where the calibration config asks (calibration.fit)
     A, B     0.027, 0.028      paper (Yennemadi & Khakhar 2023), lift term of alpha
     c1, c2   20.3, 2.11        paper (Yennemadi & Khakhar 2023 refit of Jing et al. 2020 F(r))
     R1, R2   0.25, 4.17        paper, same fit
-    a0, a1   from r            paper, table SM2 (g(f_L) cubic), see ``dilatancy.g_coefficients``
+    a0, a1   from r            paper, table SM2 (g(f_L) cubic), see ``dilatancy.g_coefficients``;
+                               never part of a calibration (they depend on the scene's r)
 """
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass, fields, replace
+from dataclasses import asdict, dataclass, field, fields, replace
+from importlib import resources
+from pathlib import Path
+from typing import Any, Mapping
+
+import yaml
 
 from .dilatancy import g_coefficients
+from chute_core.fields import static_default
 from chute_core.scene import Scene, SceneError
 
 
 @dataclass(frozen=True)
 class Parameters:
-    """Every closure parameter of one run (dimensionless, d = g = 1, rho_p = 6/pi)."""
+    """Every closure parameter of one run (dimensionless, d = g = 1, rho_p = 6/pi).
+
+    The defaults are the ``paper`` closure set (module docstring)."""
 
     mu_s: float = math.tan(math.radians(20.16))
     mu_m: float = math.tan(math.radians(37.65))
@@ -58,6 +100,84 @@ class Parameters:
 
 
 KNOWN_NAMES = tuple(f.name for f in fields(Parameters))
+# What a calibration may set: everything but the g(f_L) coefficients, which depend on r.
+CALIBRATABLE_NAMES = tuple(name for name in KNOWN_NAMES if name not in ("a0", "a1"))
+CLOSURE_SETS = ("calibrated", "paper")
+DEFAULT_CLOSURES = static_default("closures")  # the scene field table's default: calibrated
+PACKAGED_CALIBRATION = "closure_sets/calibrated.yaml"  # inside this package
+ALLOWED_CLOSURES = "calibrated | paper | the path of a calibration.yaml (workflow/scripts/calibrate.py)"
+PAPER_SOURCE = ("continuum/parameters.py: the values the paper states (tables SM1, SM2) and "
+                "placeholders for a, b, c, k, which it does not state")
+
+
+@dataclass(frozen=True)
+class ClosureSet:
+    """The closure values of one named set: ``values`` in place of the paper set's."""
+
+    name: str
+    values: Mapping[str, float]
+    source: str
+    provenance: Mapping[str, Any] = field(default_factory=dict)
+
+    def record(self, overrides: Mapping[str, Any]) -> dict[str, Any]:
+        """What run.json says about the closures: the set, its values, where they came from,
+        and the scene's own overrides on top."""
+        return {"set": self.name, "source": self.source, "values": dict(self.values),
+                "provenance": dict(self.provenance), "overrides": dict(overrides)}
+
+
+def _finite_number(value) -> bool:
+    return not isinstance(value, bool) and isinstance(value, (int, float)) and math.isfinite(value)
+
+
+def read_calibration(text: str, name: str, source: str) -> ClosureSet:
+    """A closure set from a calibration file's text (calibrate.py): ``params`` on the paper
+    set, which ``closures`` must name as the set the fit started from. Raises ValueError."""
+    data = yaml.safe_load(text)
+    if not isinstance(data, Mapping) or not isinstance(data.get("params"), Mapping):
+        raise ValueError(f"{source}: needs a mapping 'params' of closure values")
+    if data.get("closures") != "paper":
+        raise ValueError(f"{source}: field 'closures' = {data.get('closures')!r}: a calibration must name "
+                         "the set its fit started from, and only 'paper' is allowed (a calibration "
+                         "started from an earlier calibration would hide what it fitted)")
+    values = dict(data["params"])
+    wrong = sorted(k for k, v in values.items() if k not in CALIBRATABLE_NAMES or not _finite_number(v))
+    if wrong:
+        raise ValueError(f"{source}: 'params' {wrong} are not finite numbers of "
+                         f"{', '.join(CALIBRATABLE_NAMES)}")
+    provenance = {key: data[key] for key in ("training", "fitted", "frozen_from_measurement", "provenance",
+                                             "calibration") if key in data}
+    return ClosureSet(name, {k: float(v) for k, v in values.items()}, source, provenance)
+
+
+def closure_set(choice: str, base_dir: Path | None = None) -> ClosureSet:
+    """The closure set named `choice` (a set name or a calibration file). Raises ValueError."""
+    if choice == "paper":
+        return ClosureSet("paper", {}, PAPER_SOURCE)
+    if choice == "calibrated":
+        packaged = resources.files(__package__).joinpath(PACKAGED_CALIBRATION)
+        if not packaged.is_file():
+            raise ValueError(f"the packaged set continuum/{PACKAGED_CALIBRATION} is missing "
+                             "(restore it from git, or rerun the validation campaign, which writes it)")
+        return read_calibration(packaged.read_text(), "calibrated", f"continuum/{PACKAGED_CALIBRATION}")
+    path = Path(choice)
+    if not path.is_absolute() and base_dir is not None and not path.exists():
+        path = base_dir / path  # as initial.profile_csv: the working directory, else the scene's folder
+    if not path.is_file():
+        raise ValueError(f"is neither a closure set nor a calibration file (allowed: {ALLOWED_CLOSURES})")
+    return read_calibration(path.read_text(), str(choice), str(choice))
+
+
+def closure_set_of(scene: Scene) -> ClosureSet:
+    """The closure set a scene runs on (its key ``closures``, default calibrated)."""
+    choice = DEFAULT_CLOSURES if scene.closures is None else scene.closures
+    if not isinstance(choice, str) or not choice:
+        raise SceneError(f"scene '{scene.name}': field 'closures' = {choice!r} must be a string "
+                         f"(allowed: {ALLOWED_CLOSURES})")
+    try:
+        return closure_set(choice, scene.source.parent if scene.source else None)
+    except ValueError as err:
+        raise SceneError(f"scene '{scene.name}': field 'closures' = {choice!r}: {err}") from None
 
 # name -> (test, allowed range as text); checked after overrides are applied.
 _RANGES = {
@@ -73,18 +193,21 @@ _RANGES = {
 
 
 def parameters_for(scene: Scene, warn=None) -> Parameters:
-    """The parameters of a scene: defaults, g(f_L) coefficients for its size ratio, overrides.
+    """The parameters of a scene: its closure set, g(f_L) coefficients for its size ratio,
+    then the scene's overrides (``params``).
 
-    Raises SceneError for an unknown name, a non-numeric value, a value out of range, or a
-    size ratio outside the g(f_L) table without a0 and a1 in ``params``.
+    Raises SceneError for an unknown closure set or a bad calibration file, an unknown name, a
+    non-numeric value, a value out of range, or a size ratio outside the g(f_L) table without
+    a0 and a1 in ``params``.
     """
+    closures = closure_set_of(scene)
     overrides = dict(scene.params)
     unknown = sorted(set(overrides) - set(KNOWN_NAMES))
     if unknown:
         raise SceneError(f"scene '{scene.name}': field 'params' has unknown name(s) {unknown} "
                          f"(known: {', '.join(KNOWN_NAMES)})")
     for key, value in overrides.items():
-        if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        if not _finite_number(value):
             raise SceneError(f"scene '{scene.name}': field 'params.{key}' must be a finite number, "
                              f"got {value!r}")
     if scene.monodisperse:
@@ -97,7 +220,7 @@ def parameters_for(scene: Scene, warn=None) -> Parameters:
         except ValueError as err:
             raise SceneError(f"scene '{scene.name}': field 'size_ratio' = {scene.size_ratio:g}: "
                              f"{err}; give both 'params.a0' and 'params.a1'") from None
-    params = replace(Parameters(a0=a0, a1=a1), **{k: float(v) for k, v in overrides.items()})
+    params = replace(Parameters(a0=a0, a1=a1), **{**closures.values, **{k: float(v) for k, v in overrides.items()}})
     for name, (ok, allowed) in _RANGES.items():
         if not ok(params):
             raise SceneError(f"scene '{scene.name}': field 'params.{name}' = {getattr(params, name)!r} "

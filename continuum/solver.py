@@ -28,7 +28,7 @@ from .grid import MassGrid
 from .initial import initial_state
 from .integrator import BandedBDF, IntegrationError
 from .model import ChuteModel, Numerics
-from .parameters import Parameters, parameters_for
+from .parameters import Parameters, closure_set_of, parameters_for
 from .prescribed import PrescribedVelocity
 from chute_core.scene import Scene, SceneError, load_scene
 
@@ -232,7 +232,8 @@ def solve(scene_or_path: Scene | str | Path | Mapping[str, Any], progress: Calla
     record = {
         "scene": scene.name, "source": "continuum", "status": status, "message": message,
         "completed": status != "failed", "t_reached": t_reached,
-        "parameters": params.as_dict(), "numerics": asdict(numerics),
+        "parameters": params.as_dict(), "closures": closure_set_of(scene).record(scene.params),
+        "numerics": asdict(numerics),
         "average": {"enabled": numerics.average, "window": AVERAGE_WINDOW, "snapshots": AVERAGE_SNAPSHOTS},
         "equations": {"momentum": model.solve_momentum, "segregation": model.solve_segregation},
         "cells": numerics.cells, "rtol": numerics.rtol, "atol": numerics.atol,

@@ -91,7 +91,7 @@ def test_grid_convergence_first_order_in_f(scene_factory):
 
 def test_momentum_grid_convergence_second_order(scene_factory):
     def error(cells):
-        sol = solve(scene_factory(size_ratio=1.0, f_large=0.0, initial="mixed", t_end=1500.0,
+        sol = solve(scene_factory(size_ratio=1.0, f_large=0.0, initial="mixed", t_end=1500.0, closures="paper",
                                   output_every=1500.0, layer_height=24.0, continuum={"cells": cells}), **QUIET)
         y, v = sol.profiles["y"][-1], sol.profiles["v_x"][-1]
         exact = bagnold_velocity(y, sol.record["solid_volume_per_area"], 25.0)[0]

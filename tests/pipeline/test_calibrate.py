@@ -41,7 +41,8 @@ def synthetic_training(tmp_path, truth, f_large=0.5, base_offset=0.0):
     scene_path = tmp_path / f"{name}.yaml"
     scene_path.write_text(yaml.safe_dump(scene))
     dem = tmp_path / f"dem-{name}"
-    record = run_scene(dict(scene, params=truth), dem)
+    # the truth on the paper set: the set every calibration starts from, whatever is packaged
+    record = run_scene(dict(scene, closures="paper", params=truth), dem)
     profiles, series = pd.read_csv(dem / "profiles.csv"), pd.read_csv(dem / "timeseries.csv")
     if base_offset:
         profiles, series = as_binned_dem(profiles, series, base_offset)
@@ -52,14 +53,7 @@ def synthetic_training(tmp_path, truth, f_large=0.5, base_offset=0.0):
                 dem_timeseries=dem / "timeseries.csv", dem_run=dem / "run.json")
 
 
-def test_recovers_the_drag_coefficient(tmp_path):
-    training = [synthetic_training(tmp_path, {"c": 5.0})]
-    out = tmp_path / "calibration.yaml"
-    calibrate.main(training, {}, out, tmp_path / "trace.csv", names=("c",), max_evaluations=40)
-    result = yaml.safe_load(out.read_text())
-    assert result["params"]["c"] == pytest.approx(5.0, rel=0.03)
-    assert result["ycom_change_rms_error"] < 2e-3
-    assert result["training"] == [training[0]["name"]]
+# Recovering c = 5 on a plain base: tests/pipeline/test_closure_sets.py, with the packaged set gone.
 
 
 def test_measured_values_are_frozen_not_fitted(tmp_path):

@@ -1,4 +1,5 @@
-# The small embedded default: `snakemake --cores 2` runs these end to end (DEM included) in minutes.
+# The small embedded default: `snakemake --cores 2` runs these end to end (DEM included) in minutes,
+# the model on the calibrated closure set (the scenes' `closures: calibrated`: continuum/README.md).
 scenes:
   - workflow/scenes/default/*.yaml
 results: results

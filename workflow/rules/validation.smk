@@ -1,4 +1,5 @@
 # Validation stage (issue 5): the DEM's own rheology against the published one.
+import os
 
 
 rule rheology_fit:
@@ -26,13 +27,22 @@ rule rheology_fit:
         "../scripts/rheology_fit.py"
 
 
+# The closure set `calibrated` (continuum/parameters.py, every model run's default) is the
+# packaged copy of the repository's own calibration: the calibration writes it only when its
+# results folder is this repository's results/, so a scratch run never changes the defaults.
+CLOSURE_SET = os.path.relpath(REPO / "continuum/closure_sets/calibrated.yaml")
+WRITES_CLOSURE_SET = Path(RESULTS).resolve() == (REPO / "results").resolve()
+
+
 rule calibrate:
     input:
         unpack(calibration_inputs),
     output:
         calibration=f"{RESULTS}/validation/calibration.yaml",
         trace=f"{RESULTS}/validation/calibration_trace.csv",
+        **({"closure_set": CLOSURE_SET} if WRITES_CLOSURE_SET else {}),
     params:
+        rheology_layers=RHEOLOGY_SCENES,
         training=TRAINING_SCENES,
         fit=lambda wildcards: CALIBRATION.get("fit", ["c"]),
         measured=lambda wildcards: frozen_closure_names(),

@@ -2,6 +2,7 @@
 figure with its caption (the same captions as `snakemake --report`)."""
 import base64
 import html
+import json
 from pathlib import Path
 
 import pandas as pd
@@ -47,6 +48,22 @@ def validation_section(files: dict, report_dir: Path) -> list:
     return parts
 
 
+def closures_used(scene_dir: Path) -> str:
+    """Which closure set each model run of a scene used, and where its values came from (run.json)."""
+    lines = []
+    for model in ("continuum", "continuum_oneway"):
+        run = scene_dir / model / "run.json"
+        if not run.is_file():
+            continue
+        closures = json.loads(run.read_text()).get("closures", {})
+        made = closures.get("provenance", {}).get("provenance", {})
+        origin = f"; calibrated {made['date']} at commit {made['commit'][:12]}" if "date" in made else ""
+        overrides = ", ".join(f"{k} = {v:g}" for k, v in closures.get("overrides", {}).items()) or "none"
+        lines.append(f"{model}: closure set <b>{html.escape(str(closures.get('set', 'not recorded')))}</b> "
+                     f"({html.escape(closures.get('source', '') + origin)}); scene overrides: {html.escape(overrides)}")
+    return f"<p>Model runs: {'<br>'.join(lines)}</p>" if lines else ""
+
+
 def main(metrics_csv, runtime_csv, runtime_png, figures, report_dir, out, validation=None):
     report_dir = Path(report_dir)
     parts = ["<!doctype html><html><head><meta charset=utf-8><title>chute-seg validation report</title>",
@@ -62,7 +79,7 @@ def main(metrics_csv, runtime_csv, runtime_png, figures, report_dir, out, valida
     for path in figures:
         by_scene.setdefault(Path(path).parent.parent.name, []).append(path)
     for scene, paths in sorted(by_scene.items()):
-        parts.append(f"<h2>Scene {html.escape(scene)}</h2>")
+        parts += [f"<h2>Scene {html.escape(scene)}</h2>", closures_used(Path(paths[0]).parent.parent)]
         for path in paths:
             parts.append(f"<div>{image(path)}{caption(report_dir, Path(path).stem)}</div>")
     parts.append("</body></html>")

@@ -8,5 +8,8 @@ layer_height: 14
 initial: lnb
 t_end: 200
 output_every: 2
+# the model's closure values: the project's calibration on its own DEM (the default; `paper`
+# gives the paper's values with the placeholders a = 0, b = 0.04, c = 3, k = 0): continuum/README.md
+closures: calibrated
 continuum: {cells: 100}
 dem: {box: [7, 7], seed: 1}
