@@ -36,7 +36,7 @@ from .grid import MassGrid
 from .initial import initial_state
 from .integrator import BandedBDF, IntegrationError, WallLimitReached
 from .model import ChuteModel, Numerics
-from .parameters import Parameters, parameters_for
+from .parameters import Parameters, closure_set_of, parameters_for
 from .prescribed import PrescribedVelocity
 from chute_core.scene import Scene, SceneError, load_scene
 
@@ -208,7 +208,8 @@ def solve(scene_or_path: Scene | str | Path | Mapping[str, Any], progress: Calla
         "scene": scene.name, "source": "continuum", "status": status, "message": message,
         "completed": status not in ("failed", "stopped"), "t_reached": t_reached,
         "steady_state": steady,
-        "parameters": params.as_dict(), "numerics": asdict(numerics),
+        "parameters": params.as_dict(), "closures": closure_set_of(scene).record(scene.params),
+        "numerics": asdict(numerics),
         "average": {"enabled": numerics.average, "window": WINDOW,
                     "rule": "exact mean over (t - 2, t] of the BDF interpolant (3-point Gauss per step piece)"},
         "memory_gb": output_memory_gb(scene, numerics.cells),
