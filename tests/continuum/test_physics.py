@@ -146,9 +146,10 @@ def test_one_way_mode_reproduces_two_way(scene_factory, tmp_path):
     the window means hide the start from rest), 0.005 from t = 50 on; data without window
     noise are not smoothed, and the rebuilt v(t) needs no more steps than the two-way run."""
     from continuum import run_scene
-    two_way = scene_factory(name="two", t_end=300.0, output_every=2.0, continuum={"cells": 40})
+    # the paper's closures (c = 3): the bounds below were measured on this slower front
+    two_way = scene_factory(name="two", t_end=300.0, output_every=2.0, closures="paper", continuum={"cells": 40})
     two = run_scene(two_way, tmp_path / "two", **QUIET)
-    one_way = scene_factory(name="one", t_end=300.0, output_every=2.0,
+    one_way = scene_factory(name="one", t_end=300.0, output_every=2.0, closures="paper",
                             continuum={"cells": 40, "prescribed_velocity": str(tmp_path / "two" / "profiles.csv")})
     record = run_scene(one_way, tmp_path / "one", **QUIET)
     assert record["equations"] == {"momentum": False, "segregation": True}
