@@ -48,5 +48,5 @@ provenance:
       std_error: 0.00121491
       n_points: 86
       angles_deg: 22 23 24 25 26 27 28
-  date: '2026-12-16T15:44:40Z'
-  commit: 67b891adb14867b778043a0fd7750d5d71d6ae5c-dirty
+  date: '2026-12-16T16:50:33Z'
+  commit: 846202c48b1d3fa8767268ffa07f699d98af3602
