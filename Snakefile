@@ -19,6 +19,10 @@ configfile: f"{workflow.basedir}/workflow/config/default.yaml"
 report: "workflow/report/workflow.rst"
 
 
+# Jobs pipe their output through it: a progress line per running job on the console.
+CONSOLE = f"{workflow.basedir}/scripts/console.py"
+
+
 include: "workflow/rules/common.smk"
 include: "workflow/rules/dem.smk"
 include: "workflow/rules/continuum.smk"
@@ -33,3 +37,34 @@ rule all:
         final_outputs(),
         SWEEP_OUTPUTS,
     default_target: True
+
+
+# On a cluster (profiles/slurm) only DEM, the model runs and the calibration are worth a
+# SLURM job; these take seconds and run where snakemake runs.
+localrules:
+    all,
+    dem_generate,
+    dem_bin,
+    dem_bin_diffusion,
+    archive_dem,
+    archive_dem_diffusion,
+    archive,
+    continuum_scene,
+    continuum_oneway_scene,
+    compare,
+    figures,
+    collect_metrics,
+    html_report,
+    rheology_fit,
+    validation_table,
+    dem_noise,
+    solids_fraction_check,
+
+
+onsuccess:
+    # the end of a run that made the report: per scene its errors and costs, and where to look
+    import subprocess, sys
+    metrics = Path(RESULTS) / "report/metrics.csv"
+    if metrics.is_file():
+        subprocess.run([sys.executable, CONSOLE, "summary", str(metrics),
+                        "--report", str(Path(RESULTS) / "report/report.html")], check=False)

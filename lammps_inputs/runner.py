@@ -27,7 +27,7 @@ from chute_core.steady import steady_state
 
 from .binning import bin_outputs, slip, write_contract
 from .generate import INPUT_FILES, SETUP_FILE, generate, scene_fingerprint
-from .lammps_env import lmp_binary, mpiexec, subprocess_env
+from .lammps_env import lmp_binary, mpi_launch, subprocess_env
 from .settings import DemSettings, load_dem_settings
 
 RESTARTS_KEPT = 2
@@ -52,7 +52,7 @@ class Launch:
         if self.threads > 1:
             cmd += ["-sf", "omp", "-pk", "omp", str(self.threads)]
         if self.mpi > 1:
-            cmd = [str(mpiexec()), "-n", str(self.mpi), *cmd]
+            cmd = [*mpi_launch(self.mpi), *cmd]
         return cmd
 
 

@@ -2,15 +2,27 @@
 them, the rheology and solids-fraction checks, the validation table with the training scenes
 named, and the seed-to-seed DEM noise."""
 import importlib.util
+import re
+import subprocess
+import sys
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import pandas as pd  # noqa: E402
+import pytest  # noqa: E402
 import yaml  # noqa: E402
 
-from tests.helpers import REPO  # noqa: E402
+from tests.helpers import REPO, workflow_script  # noqa: E402
+
+
+def workflow_script_at(path):
+    spec = importlib.util.spec_from_file_location(path.stem, path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
 
 spec = importlib.util.spec_from_file_location("html_report", REPO / "workflow/scripts/html_report.py")
 html_report = importlib.util.module_from_spec(spec)
@@ -46,3 +58,104 @@ def test_report_sections(tmp_path):
     assert "Scene s1" in text and "0.0123" in text
     assert "Training scenes: s1" in text and "c = 1.7" in text and "frozen from DEM measurement: a" in text
     assert "centre-of-mass height" in text.lower()  # the ycom caption is there
+
+
+def metrics_frame():
+    """metrics.csv as compare.py writes it: a mixture with a one-way model, a monodisperse scene
+    (no f_L, no ycom_L) and a model-only scene (no DEM, so no error)."""
+    rows = []
+    for scene, model, atoms in (("mix", "continuum", 500), ("mix", "continuum_oneway", 500), ("mono", "continuum", 700),
+                                ("alone", "continuum", None)):
+        for quantity in ("f_L_profile", "v_x_profile", "ycom_L", "ycom_S", "v_avg"):
+            absent = atoms is None or (scene == "mono" and quantity in ("f_L_profile", "ycom_L"))
+            rows.append({"scene": scene, "model": model, "quantity": quantity,
+                         "error": None if absent else 0.01 * (1 + len(quantity)) * (2 if "oneway" in model else 1),
+                         "dem_noise": None if absent else 0.002, "dem_atoms": atoms, "dem_box": "7x7" if atoms else None,
+                         "dem_wall_s": 300.0 if atoms else None, "continuum_wall_s": 2.5, "continuum_cells": 100})
+    return pd.DataFrame(rows)
+
+
+def test_metrics_table_is_wide_without_empty_rows_or_columns():
+    wide = html_report.wide_metrics(metrics_frame())
+    assert list(zip(wide["scene"], wide["model"])) == [("mix", "continuum"), ("mix", "continuum_oneway"),
+                                                       ("mono", "continuum"), ("alone", "continuum")]
+    assert not wide.isna().all(axis=0).any() and not wide.drop(columns=["scene", "model"]).isna().all(axis=1).any()
+    mono = wide[wide["scene"] == "mono"].iloc[0]
+    assert pd.isna(mono["f_L_profile error"]) and mono["ycom_S error"] == pytest.approx(0.07)
+    assert wide.loc[1, "ycom_L error"] == pytest.approx(2 * wide.loc[0, "ycom_L error"])  # rows not mixed up
+    assert "dem_cpu_s" not in wide  # a cost column no scene has is left out
+
+
+default_run_docs = workflow_script("default_run_docs")
+
+
+def test_default_run_page_is_made_from_its_table_alone(tmp_path):
+    table = default_run_docs.summary(metrics_frame(), {("mix", "dem"): 5.5, ("mix", "continuum"): 3.8})
+    assert len(table) == 4 and table.loc[0, "model_surface_v_x"] == 3.8 and pd.isna(table.loc[1, "model_surface_v_x"])
+    assert table.loc[2, "ycom_dem_noise"] == 0.002  # the monodisperse scene's one species
+    table.to_csv(tmp_path / "summary.csv", index=False, float_format="%.6g")
+    page = default_run_docs.render(pd.read_csv(tmp_path / "summary.csv"))
+    assert "| mix | continuum | 500 | 7x7 | 100 | 0.0700 |" in page and "| 5.50 | 3.80 |" in page
+    assert page == default_run_docs.render(table)  # the CSV round trip loses nothing shown
+
+
+def test_committed_default_run_page_matches_the_committed_numbers():
+    """README's numbers: docs/default_run/summary.md must be what summary.csv gives (rerun
+    `snakemake docs --cores 2` after a default run), and every figure the README shows exists."""
+    docs = REPO / "docs/default_run"
+    page = default_run_docs.render(pd.read_csv(docs / "summary.csv"))
+    assert (docs / "summary.md").read_text() == page, "docs/default_run/summary.md is stale: run `snakemake docs`"
+    readme = (REPO / "README.md").read_text()
+    shown = re.findall(r"\(docs/default_run/([\w.]+\.png)\)", readme)
+    assert shown and all((docs / name).is_file() for name in shown)
+    section = readme[readme.index("## What the default run does"):readme.index("## Outputs")]
+    assert not re.search(r"\b0\.\d{2,}|\b\d+ s\b|\bspheres\b.*\d", section), "the default-run section states numbers by hand"
+
+
+console = workflow_script_at(REPO / "scripts/console.py")
+
+
+class Clock:
+    def __init__(self):
+        self.now = 0.0
+
+    def __call__(self):
+        return self.now
+
+
+def test_progress_lines_at_most_every_interval_with_speed_and_eta():
+    clock = Clock()
+    watch = console.Progress("s1 model", every=10, now=clock)
+    clock.now = 1.0
+    first = watch.feed("[####    ] t =         50 / 200   25.0%     1.0 s")
+    assert first == ["s1 model: t = 50 / 200 (25.0%), 50 time units/s, ETA 00:00:03, 1.0 s so far"]
+    clock.now = 5.0
+    assert watch.feed("t = 100 / 200") == []  # within 10 s of the last line: held back
+    assert watch.feed("warning: g(f_L) interpolated") == ["s1 model: warning: g(f_L) interpolated"]  # at once
+    clock.now = 12.0
+    assert watch.feed("t = 150 / 200") == ["s1 model: t = 150 / 200 (75.0%), 12.5 time units/s, ETA 00:00:04, 12.0 s so far"]
+    clock.now = 13.0
+    watch.feed("[flow] t = 200 / 200 (100.0%), 0.5 time units/s, ETA 00:00:00")
+    assert watch.close() == ["s1 model flow: t = 200 / 200 (100.0%), 0.5 time units/s, ETA 00:00:00"]  # the end
+    assert watch.close() == []
+
+
+def test_progress_filter_keeps_the_whole_output_in_the_log(tmp_path):
+    job = "import sys; [sys.stdout.write(f'\\rt = {t} / 3') for t in range(4)]; print(); print('done: wrote out')"
+    done = subprocess.run(f"{sys.executable} -c \"{job}\" | {sys.executable} {REPO / 'scripts/console.py'} progress "
+                          f"--label job --log {tmp_path / 'logs/job.log'}", shell=True, capture_output=True, text=True)
+    assert done.returncode == 0
+    assert (tmp_path / "logs/job.log").read_text().splitlines() == ["t = 0 / 3", "t = 1 / 3", "t = 2 / 3", "t = 3 / 3",
+                                                                    "done: wrote out"]
+    lines = done.stderr.splitlines()
+    assert lines[0].startswith("job: t = 0 / 3") and lines[-1].startswith("job: t = 3 / 3") and len(lines) == 2
+
+
+def test_run_summary_names_each_scene_with_errors_costs_and_the_report(tmp_path):
+    metrics_frame().to_csv(tmp_path / "metrics.csv", index=False)
+    (tmp_path / "report.html").write_text("<html></html>")
+    text = console.summary_text(tmp_path / "metrics.csv", tmp_path / "report.html")
+    rows = {tuple(line.split()[:2]): line.split()[2:] for line in text.splitlines()[2:6]}
+    assert rows[("mix", "continuum")] == ["0.070", "0.070", "0.120", "0.120", "300", "2.5"]
+    assert rows[("mono", "continuum")][:2] == ["-", "0.070"] and rows[("alone", "continuum")][4] == "-"
+    assert text.splitlines()[-1] == f"report: {(tmp_path / 'report.html').resolve()}"

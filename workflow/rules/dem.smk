@@ -21,6 +21,25 @@ rule dem_generate:
         "python -m lammps_inputs generate {params.scene} --out {params.out} > {log} 2>&1"
 
 
+# OpenMP threads per MPI rank: `dem.threads` for the hooke_history contact only, whose pair
+# style has an OpenMP version; `pair granular` (the default) has none, and threads given to it
+# sat idle (lammps_inputs/README.md, throughput table), so it gets one and reserves no more.
+DEM_THREADS = lambda wildcards: (
+    config["dem"]["threads"]
+    if (SCENES[wildcards.scene]["dem_definition"]["dem"] or {}).get("contact") == "hooke_history"
+    else 1
+)
+
+
+# MPI ranks as the SLURM executor plugin documents them: `tasks` and an `mpi` resource. With
+# `mpi` set the plugin submits `--ntasks=N` and runs the job script as it is, without wrapping it
+# in a one-task `srun -n1` step (inside which mpiexec would wait for CPUs forever). The runner
+# starts the ranks with `mpiexec -n N` (the wheel's MPICH; inside an allocation it starts them
+# through srun on the job's CPUs) or with $CHUTE_SEG_MPIEXEC (e.g. "srun --mpi=pmi2"). The
+# plugin refuses `mpi` with one task, so a serial run declares none.
+DEM_MPI = {"mpi": "mpiexec"} if config["dem"]["mpi"] > 1 else {}
+
+
 rule dem_run:
     input:
         lammps_input=rules.dem_generate.output[0],
@@ -29,22 +48,26 @@ rule dem_run:
     params:
         scene=scene_file,
         out=lambda wildcards: f"{scene_dir(wildcards)}/dem",
+        console=CONSOLE,
     log:
         f"{RESULTS}/{{scene}}/logs/dem_run.log",
     benchmark:
         f"{RESULTS}/{{scene}}/benchmarks/dem_run.tsv"
-    threads: config["dem"]["threads"] * config["dem"]["mpi"]
+    threads: lambda wildcards: DEM_THREADS(wildcards) * config["dem"]["mpi"]
     resources:
         mem_mb=config["dem"]["mem_mb"],
         runtime=config["dem"]["runtime_min"],
         tasks=config["dem"]["mpi"],
-        cpus_per_task=config["dem"]["threads"],
+        cpus_per_task=DEM_THREADS,
+        **DEM_MPI,
     conda:
         "../../envs/dem.yaml"
     shell:
-        # Restart files stay in the output folder, so a killed run resumes when rerun.
+        # Restart files stay in the output folder, so a killed run resumes when rerun. The log
+        # gets all of the runner's output, the console a progress line every 10 s.
         "python -m lammps_inputs run {params.scene} --out {params.out} --raw-only"
-        " --threads {resources.cpus_per_task} --mpi {resources.tasks} > {log} 2>&1"
+        " --threads {resources.cpus_per_task} --mpi {resources.tasks} 2>&1"
+        " | python {params.console} progress --label '{wildcards.scene} DEM' --log {log}"
 
 
 rule dem_bin:

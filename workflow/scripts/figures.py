@@ -6,11 +6,12 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from matplotlib import ticker  # noqa: E402
 import pandas as pd  # noqa: E402
 
 from chute_workflow.comparison import base_offset, model_in_dem_coordinates, window_noise  # noqa: E402
 
-SPECIES_COLOURS = {"L": "tab:blue", "S": "tab:olive"}  # paper: large blue, small green
+SPECIES_COLOURS = {"L": "tab:blue", "S": "tab:olive"}  # large blue, small olive (captions say so)
 MODEL_STYLES = {"continuum": ("-", "model (two-way)"), "continuum_oneway": ("--", "model (one-way, DEM v_x)")}
 LABELS = {"f_L": r"$f_L$", "v_x": r"$v_x$ / $(gd)^{1/2}$", "I": r"$I$",
           "tau": r"$|\tau_{yx}|$ / $(mg/d^2)$", "y": r"$y$ / $d$"}
@@ -61,16 +62,37 @@ def source_legend(ax, profiles):
     return handles
 
 
+def legends_outside(ax, profiles, times_legend=True):
+    """Time and source legends to the right of the axes, where they cover no DEM point."""
+    if times_legend and ax.get_legend_handles_labels()[0]:
+        first = ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1), title="time",
+                          title_fontsize=7, borderaxespad=0)
+        ax.add_artist(first)
+    ax.legend(handles=source_legend(ax, profiles), fontsize=7, loc="lower left", bbox_to_anchor=(1.02, 0),
+              borderaxespad=0)
+
+
+def save(fig, path):
+    fig.savefig(path, dpi=130, bbox_inches="tight")  # "tight" keeps the outside legends
+    plt.close(fig)
+
+
 def profile_figure(profiles, column, times, path, title):
-    fig, ax = plt.subplots(figsize=(4.5, 4.2))
+    fig, ax = plt.subplots(figsize=(5.6, 4.2))
     profile_axes(ax, profiles, column, times)
-    first = ax.legend(fontsize=7, loc="upper left", title="time", title_fontsize=7)
-    ax.add_artist(first)
-    ax.legend(handles=source_legend(ax, profiles), fontsize=7, loc="lower right")
+    legends_outside(ax, profiles)
     ax.set_title(title, fontsize=9)
     fig.tight_layout()
-    fig.savefig(path, dpi=130)
-    plt.close(fig)
+    save(fig, path)
+
+
+def log_axis(axis):
+    """Labels at 1 and 3 of each decade only, in plain numbers: none overlap, even on a narrow
+    panel or a range of less than a decade."""
+    axis.set_major_locator(ticker.LogLocator(base=10, subs=(1.0, 3.0), numticks=12))
+    axis.set_major_formatter(ticker.FuncFormatter(lambda value, _: f"{value:g}"))
+    axis.set_minor_locator(ticker.LogLocator(base=10, subs=np.arange(2, 10) * 1.0, numticks=12))
+    axis.set_minor_formatter(ticker.NullFormatter())
 
 
 def noise_band(values: pd.Series) -> np.ndarray:
@@ -96,11 +118,11 @@ def series_figure(series, columns, path, title, ylabel, replicas=()):
                 ax.plot(frame["t"], frame[column], style, color=colour, lw=1.4, label=f"{name} {label}")
     ax.set_xlabel(r"$t$ / $(d/g)^{1/2}$")
     ax.set_ylabel(ylabel)
-    ax.legend(fontsize=7)
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1), borderaxespad=0)
     ax.set_title(title, fontsize=9)
     fig.tight_layout()
-    fig.savefig(path, dpi=130)
-    plt.close(fig)
+    save(fig, path)
 
 
 def main(scene, files, outputs, figure_times):
@@ -113,17 +135,17 @@ def main(scene, files, outputs, figure_times):
                   outputs["ycom"], f"{scene}: species centre of mass", r"$y_{com}$ / $d$", replicas)
     series_figure(series, [("v_avg", "k", "")], outputs["v_avg"], f"{scene}: depth-averaged velocity",
                   r"$v_{avg}$ / $(gd)^{1/2}$")
-    fig, axes = plt.subplots(1, 2, figsize=(8, 4), sharey=True)
+    fig, axes = plt.subplots(1, 2, figsize=(8.6, 4), sharey=True)
     late = times[-2:] if len(times) >= 2 else times
     for ax, column in zip(axes, ("I", "tau")):
         profile_axes(ax, profiles, column, late)
     axes[0].set_xscale("log")
-    axes[0].legend(fontsize=7, title="time", title_fontsize=7)
-    axes[1].legend(handles=source_legend(axes[1], profiles), fontsize=7)
+    log_axis(axes[0].xaxis)
+    axes[1].set_ylabel("")
+    legends_outside(axes[1], profiles)
     fig.suptitle(f"{scene}: inertial number and shear stress", fontsize=9)
     fig.tight_layout()
-    fig.savefig(outputs["I_tau_profiles"], dpi=130)
-    plt.close(fig)
+    save(fig, outputs["I_tau_profiles"])
 
 
 if __name__ == "__main__":

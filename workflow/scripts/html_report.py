@@ -20,7 +20,34 @@ def caption(report_dir: Path, name: str) -> str:
 
 
 def table(path) -> str:
-    return pd.read_csv(path).to_html(index=False, float_format=lambda v: f"{v:.4g}", na_rep="")
+    return html_table(pd.read_csv(path))
+
+
+def html_table(frame: pd.DataFrame) -> str:
+    return frame.to_html(index=False, float_format=lambda v: f"{v:.4g}", na_rep="")
+
+
+COSTS = ["dem_atoms", "dem_box", "dem_wall_s", "dem_cpu_s", "continuum_cells", "continuum_wall_s", "continuum_cpu_s"]
+
+
+def wide_metrics(metrics: pd.DataFrame) -> pd.DataFrame:
+    """metrics.csv (one row per scene, model and quantity) as one row per scene and model: each
+    quantity's error and DEM noise side by side, then the costs; no column or row left empty
+    (a monodisperse scene has no f_L, a model-only scene no error)."""
+    metrics = metrics.assign(model=metrics["model"].fillna("")) if "model" in metrics else metrics.assign(model="")
+    keys = ["scene", "model"]
+    quantities = list(dict.fromkeys(metrics["quantity"]))
+    parts = []
+    for kind, label in (("error", "error"), ("dem_noise", "DEM noise")):
+        if kind in metrics:
+            wide = metrics.pivot_table(index=keys, columns="quantity", values=kind, aggfunc="first", sort=False)
+            parts.append(wide.reindex(columns=[q for q in quantities if q in wide]).rename(
+                columns=lambda q: f"{q} {label}"))
+    costs = metrics.groupby(keys, sort=False)[[c for c in COSTS if c in metrics]].first()
+    wide = costs.join(parts, how="left") if parts else costs
+    order = [c for q in quantities for c in (f"{q} error", f"{q} DEM noise") if c in wide]
+    wide = wide[order + [c for c in costs.columns]].dropna(axis=1, how="all").dropna(axis=0, how="all")
+    return wide.reset_index()
 
 
 def validation_section(files: dict, report_dir: Path) -> list:
@@ -68,11 +95,11 @@ def main(metrics_csv, runtime_csv, runtime_png, figures, report_dir, out, valida
     report_dir = Path(report_dir)
     parts = ["<!doctype html><html><head><meta charset=utf-8><title>chute-seg validation report</title>",
              "<style>body{font-family:sans-serif;max-width:1100px;margin:auto}table{border-collapse:collapse;"
-             "font-size:12px}td,th{border:1px solid #ccc;padding:2px 6px}.caption{font-size:13px;color:#333}"
+             "font-size:12px;display:block;overflow-x:auto}td,th{border:1px solid #ccc;padding:2px 6px}.caption{font-size:13px;color:#333}"
              "</style></head><body><h1>chute-seg validation report</h1>",
              caption(report_dir, "workflow"),
              "<h2>Metrics (all scenes)</h2>", caption(report_dir, "metrics"),
-             table(metrics_csv),
+             html_table(wide_metrics(pd.read_csv(metrics_csv))),
              "<h2>Error against run time</h2>", caption(report_dir, "error_vs_runtime"), image(runtime_png),
              table(runtime_csv), *validation_section(validation or {}, report_dir)]
     by_scene = {}
@@ -83,7 +110,10 @@ def main(metrics_csv, runtime_csv, runtime_png, figures, report_dir, out, valida
         for path in paths:
             parts.append(f"<div>{image(path)}{caption(report_dir, Path(path).stem)}</div>")
     parts.append("</body></html>")
-    Path(out).write_text("\n".join(parts))
+    out = Path(out)
+    temporary = out.with_name(f".{out.name}.tmp")  # never a half-written report
+    temporary.write_text("\n".join(parts))
+    temporary.replace(out)
 
 
 if __name__ == "__main__":

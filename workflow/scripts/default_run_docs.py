@@ -1,0 +1,118 @@
+"""The README's default-run numbers and figures, written from the results (target `docs`).
+
+    snakemake docs --cores 2      # after (or as part of) the default run
+
+writes into docs/default_run/:
+    summary.csv   per scene and model: spheres, cells, errors against DEM with DEM's noise,
+                  surface velocities at the end, wall times (a committed snapshot of the results)
+    summary.md    that table as markdown, made from summary.csv alone (`render`), so a test can
+                  check the committed page against the committed numbers
+    *.png         copies of the run's figures that the README shows
+Every file is written under a temporary name and renamed, so none is ever half-written.
+"""
+from __future__ import annotations
+
+import math
+import os
+import shutil
+from pathlib import Path
+
+import pandas as pd
+
+HEADER = ("<!-- Written by `snakemake docs` (workflow/scripts/default_run_docs.py) from the "
+          "results of the default run; do not edit by hand. -->")
+COLUMNS = {  # summary.csv column -> (markdown heading, digits; None for text)
+    "scene": ("scene", None),
+    "model": ("model", None),
+    "dem_atoms": ("DEM spheres", 0),
+    "dem_box": ("DEM box (d)", None),
+    "continuum_cells": ("model cells", 0),
+    "ycom_L_error": ("ycom_L error (of h)", 4),
+    "ycom_S_error": ("ycom_S error (of h)", 4),
+    "ycom_dem_noise": ("DEM noise, ycom (of h)", 4),
+    "f_L_profile_error": ("f_L profile error", 3),
+    "v_x_profile_error": ("v_x profile error", 3),
+    "dem_surface_v_x": ("DEM surface v_x at t_end", 2),
+    "model_surface_v_x": ("model surface v_x at t_end", 2),
+    "dem_wall_s": ("DEM wall s", 0),
+    "continuum_wall_s": ("model wall s", 1),
+}
+NOTES = """Errors: ycom as RMS over DEM output times divided by the DEM layer height h; the f_L and
+v_x profiles as RMS over DEM (t, y) bins (v_x divided by DEM's largest v_x). DEM noise is the
+window-to-window scatter of DEM in the same units (a lower bound). Surface v_x: the velocity of
+the highest bin at the last output time, in (g d)^1/2. Wall times: Snakemake's benchmark of
+each job on the machine that ran it. Empty: the scene has no such quantity (one species, no
+DEM)."""
+
+
+def surface_velocity(profiles_csv: Path) -> float:
+    """v_x of the highest bin with a velocity at the last output time."""
+    profiles = pd.read_csv(profiles_csv)
+    last = profiles[profiles["t"] == profiles["t"].max()].dropna(subset=["v_x"])
+    return float(last.sort_values("y")["v_x"].iloc[-1]) if len(last) else math.nan
+
+
+def summary(metrics: pd.DataFrame, surface: dict[tuple[str, str], float]) -> pd.DataFrame:
+    """One row per (scene, model) of metrics.csv; surface maps (scene, source) to surface v_x."""
+    rows = []
+    for (scene, model), group in metrics.groupby(["scene", "model"], sort=False):
+        by = group.set_index("quantity")
+        error = lambda name: by["error"].get(name, math.nan)  # noqa: E731
+        first = group.iloc[0]
+        noise = [by["dem_noise"].get(q, math.nan) for q in ("ycom_L", "ycom_S")]
+        rows.append({
+            "scene": scene, "model": model, "dem_atoms": first.get("dem_atoms"), "dem_box": first.get("dem_box"),
+            "continuum_cells": first.get("continuum_cells"),
+            "ycom_L_error": error("ycom_L"), "ycom_S_error": error("ycom_S"),
+            "ycom_dem_noise": max((n for n in noise if not pd.isna(n)), default=math.nan),
+            "f_L_profile_error": error("f_L_profile"), "v_x_profile_error": error("v_x_profile"),
+            "dem_surface_v_x": surface.get((scene, "dem"), math.nan),
+            "model_surface_v_x": surface.get((scene, model), math.nan),
+            "dem_wall_s": first.get("dem_wall_s"), "continuum_wall_s": first.get("continuum_wall_s"),
+        })
+    return pd.DataFrame(rows, columns=list(COLUMNS))
+
+
+def cell(value, digits) -> str:
+    if value is None or (not isinstance(value, str) and pd.isna(value)):
+        return ""
+    return str(value) if digits is None else f"{float(value):.{digits}f}"
+
+
+def render(table: pd.DataFrame) -> str:
+    """summary.md from summary.csv's table: nothing but that table's numbers."""
+    heads = [COLUMNS[c][0] for c in table.columns]
+    lines = [HEADER, "", "# The default run, as last committed", "",
+             "| " + " | ".join(heads) + " |", "|" + "---|" * len(heads)]
+    for _, row in table.iterrows():
+        lines.append("| " + " | ".join(cell(row[c], COLUMNS[c][1]) for c in table.columns) + " |")
+    return "\n".join(lines + ["", NOTES, ""])
+
+
+def replace(path: Path, write) -> None:
+    """Write through `write(temporary path)`, then rename onto path."""
+    temporary = path.with_name(f".{path.name}.tmp{os.getpid()}")
+    write(temporary)
+    temporary.replace(path)
+
+
+def main(smk) -> None:
+    metrics = pd.read_csv(smk.input.metrics)
+    metrics["model"] = metrics["model"].fillna("")
+    surface = {}
+    for path in smk.input.profiles:
+        path = Path(path)
+        surface[(path.parent.parent.name, path.parent.name)] = surface_velocity(path)
+    table = summary(metrics, surface)
+    out = Path(smk.output.table)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    replace(out, lambda p: table.to_csv(p, index=False, float_format="%.6g"))
+    # the page is made from the written CSV, exactly as the test remakes it
+    page = render(pd.read_csv(out, keep_default_na=True))
+    replace(Path(smk.output.page), lambda p: p.write_text(page))
+    for source, target in zip(smk.input.figures, smk.output.figures):
+        replace(Path(target), lambda p, s=source: shutil.copyfile(s, p))
+
+
+if __name__ == "__main__":
+    main(snakemake)  # noqa: F821
