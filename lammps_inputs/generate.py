@@ -250,7 +250,7 @@ def generate(scene: Scene, out_dir: str | Path, say=_say_to_stderr) -> dict:
         diagnostics.append(diagnostics_text(scene, schedule, bins, packing.base_reference_z))
     if settings.snapshots_every:
         diagnostics.append(f"dump            snapshots all custom {_steps(settings.snapshots_every, schedule.dt)} "
-                           "snapshot.*.dump id type diameter x y z vx vy vz")
+                           "snapshot.*.dump id type radius x y z vx vy vz")  # OVITO reads radius as Radius
     if settings.diffusion_from is not None:
         diagnostics.append(diffusion_dump_text(settings, schedule))
     flow = _InputTemplate((TEMPLATES / "in.chute").read_text()).substitute(

@@ -159,3 +159,42 @@ def test_run_summary_names_each_scene_with_errors_costs_and_the_report(tmp_path)
     assert rows[("mix", "continuum")] == ["0.070", "0.070", "0.120", "0.120", "300", "2.5"]
     assert rows[("mono", "continuum")][:2] == ["-", "0.070"] and rows[("alone", "continuum")][4] == "-"
     assert text.splitlines()[-1] == f"report: {(tmp_path / 'report.html').resolve()}"
+
+
+CHROMIUM_FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
+                  "--disable-component-update", "--disable-sync", "--no-first-run", "--hide-scrollbars"]
+
+
+@pytest.fixture(scope="module")
+def chromium():
+    """Debian's chromium, installed where missing (as root with apt-get), else skipped."""
+    import os
+    import shutil
+    found = shutil.which("chromium")
+    if not found and os.geteuid() == 0 and shutil.which("apt-get"):
+        subprocess.run(["apt-get", "install", "-y", "-q", "--no-install-recommends", "chromium"],
+                       capture_output=True, env=dict(os.environ, DEBIAN_FRONTEND="noninteractive"), timeout=900)
+        found = shutil.which("chromium")
+    if not found:
+        pytest.skip("no chromium, and it cannot be installed here (needs root and apt-get)")
+    return found
+
+
+def test_report_renders_in_a_browser_within_the_page(chromium, tmp_path):
+    """The report as a browser draws it: the wide metrics table scrolls inside the page instead
+    of pushing it wider than the window, and the page is not blank."""
+    metrics_frame().to_csv(tmp_path / "metrics.csv", index=False)
+    runtime = tmp_path / "runtime.csv"
+    pd.DataFrame({"scene": ["mix"], "dem_wall_s": [300.0]}).to_csv(runtime, index=False)
+    figures = [png(tmp_path / "mix" / "figures" / f"{name}.png") for name in ("ycom", "f_L_profiles")]
+    out = tmp_path / "report.html"
+    html_report.main(tmp_path / "metrics.csv", runtime, png(tmp_path / "evr.png"), figures, REPO / "workflow/report", out)
+    shot = tmp_path / "shot.png"
+    subprocess.run([chromium, *CHROMIUM_FLAGS, f"--user-data-dir={tmp_path / 'profile'}", "--window-size=1280,1600",
+                    f"--screenshot={shot}", out.as_uri()], capture_output=True, timeout=180, check=True)
+    image = plt.imread(shot)[..., :3]
+    assert image.shape[:2] == (1600, 1280)
+    ink = (image < 0.9).any(axis=2)  # anything drawn that is not near-white
+    assert ink[:400].mean() > 0.01, "the top of the report is blank"
+    # the page is 1100 px wide, centred: a table wider than that would reach the last 90 px
+    assert not ink[:, -80:].any(), "something runs past the right edge of the page"

@@ -47,10 +47,12 @@ def profile_axes(ax, profiles, column, times):
     for t, colour in zip(times, colours):
         for source, frame in profiles.items():
             at = frame[np.isclose(frame["t"], t, atol=1e-6)].dropna(subset=[column])
+            # the time legend names DEM's symbols, or the model's lines where there is no DEM
+            label = f"t = {t:g}" if source == next(iter(profiles)) else None
             if source == "dem":
-                ax.plot(at[column], at["y"], "o", ms=3.5, mfc="none", color=colour, label=f"t = {t:g}")
+                ax.plot(at[column], at["y"], "o", ms=3.5, mfc="none", color=colour, label=label)
             else:
-                ax.plot(at[column], at["y"], MODEL_STYLES[source][0], color=colour, lw=1.3)
+                ax.plot(at[column], at["y"], MODEL_STYLES[source][0], color=colour, lw=1.3, label=label)
     ax.set_xlabel(LABELS[column])
     ax.set_ylabel(LABELS["y"])
 
@@ -86,12 +88,15 @@ def profile_figure(profiles, column, times, path, title):
     save(fig, path)
 
 
-def log_axis(axis):
-    """Labels at 1 and 3 of each decade only, in plain numbers: none overlap, even on a narrow
-    panel or a range of less than a decade."""
-    axis.set_major_locator(ticker.LogLocator(base=10, subs=(1.0, 3.0), numticks=12))
-    axis.set_major_formatter(ticker.FuncFormatter(lambda value, _: f"{value:g}"))
-    axis.set_minor_locator(ticker.LogLocator(base=10, subs=np.arange(2, 10) * 1.0, numticks=12))
+def log_axis(axis, low, high):
+    """Few labels in plain numbers, none overlapping on a narrow panel: at 1 and 3 of each
+    decade over a wide range, at three round values over a range of less than a decade
+    (where matplotlib would label every minor tick in long powers of ten)."""
+    if high > 10 * low:
+        axis.set_major_locator(ticker.LogLocator(base=10, subs=(1.0, 3.0), numticks=12))
+    else:
+        axis.set_major_locator(ticker.MaxNLocator(nbins=3))
+    axis.set_major_formatter(ticker.FuncFormatter(lambda value, _: f"{value:.3g}"))
     axis.set_minor_formatter(ticker.NullFormatter())
 
 
@@ -104,6 +109,8 @@ def series_figure(series, columns, path, title, ylabel, replicas=()):
     """DEM symbols with their window-noise band, model lines; replicas (other DEM seeds of the
     scene, where the config has them) as crosses: their spread is the seed-to-seed noise."""
     fig, ax = plt.subplots(figsize=(5, 3.6))
+    # a species no source has (the absent one of a monodisperse scene) gets no entry at all
+    columns = [c for c in columns if any(frame[c[0]].notna().any() for frame in series.values())]
     for column, colour, name in columns:
         for replica in replicas:
             ax.plot(replica["t"], replica[column], "x", ms=3, color=colour, alpha=0.6, label=f"{name} DEM, other seed")
@@ -140,7 +147,7 @@ def main(scene, files, outputs, figure_times):
     for ax, column in zip(axes, ("I", "tau")):
         profile_axes(ax, profiles, column, late)
     axes[0].set_xscale("log")
-    log_axis(axes[0].xaxis)
+    log_axis(axes[0].xaxis, *axes[0].get_xlim())
     axes[1].set_ylabel("")
     legends_outside(axes[1], profiles)
     fig.suptitle(f"{scene}: inertial number and shear stress", fontsize=9)
