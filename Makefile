@@ -5,7 +5,7 @@ CORES ?= 2
 # Rules call `python`, `lmp` and `snakemake` of the virtual environment, as if it were activated.
 export PATH := $(abspath $(VENV))/bin:$(PATH)
 
-.PHONY: run test report bench
+.PHONY: run test report docs bench
 
 $(VENV)/.installed: requirements.txt pyproject.toml
 	python3 -m venv $(VENV)
@@ -16,6 +16,10 @@ $(VENV)/.installed: requirements.txt pyproject.toml
 
 run: $(VENV)/.installed
 	$(VENV)/bin/snakemake --cores $(CORES)
+
+# the README's default-run numbers and figures (docs/default_run/), from the default run's results
+docs: $(VENV)/.installed
+	$(VENV)/bin/snakemake --cores $(CORES) docs
 
 report: $(VENV)/.installed
 	$(VENV)/bin/snakemake --cores $(CORES) --report results/report/snakemake_report.html

@@ -10,6 +10,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 import pytest  # noqa: E402
 import yaml  # noqa: E402
@@ -198,3 +199,34 @@ def test_report_renders_in_a_browser_within_the_page(chromium, tmp_path):
     assert ink[:400].mean() > 0.01, "the top of the report is blank"
     # the page is 1100 px wide, centred: a table wider than that would reach the last 90 px
     assert not ink[:, -80:].any(), "something runs past the right edge of the page"
+
+
+def test_ycom_summary_has_one_panel_per_size_ratio_in_units_of_h(tmp_path):
+    """Built from files as the rule gives them: the DEM ycom divided by DEM's layer height, the
+    model moved into DEM coordinates by its alignment, the seed noise as the band."""
+    summary = workflow_script("ycom_summary")
+    files = {key: [] for key in ("dem_ts", "dem_prof", "model_ts", "alignment")}
+    t = np.arange(0.0, 101.0, 2.0)
+    for r, height in ((3.0, 12.0), (1.5, 10.0)):  # out of order: panels come sorted by r
+        folder = tmp_path / f"r{r}"
+        folder.mkdir()
+        pd.DataFrame({"source": "dem", "t": t, "ycom_L": 0.3 * height + 0.02 * t, "ycom_S": 0.7 * height - 0.02 * t,
+                      "v_avg": 1.0}).to_csv(folder / "dem_ts.csv", index=False)
+        y = np.arange(0.25, 20, 0.5)
+        pd.DataFrame({"t": 10.0, "y": y, "phi": np.where(y < height, 0.58, np.nan)}).to_csv(folder / "dem_prof.csv", index=False)
+        pd.DataFrame({"t": t, "ycom_L": 0.3 * height + 0.01 * t - 0.5, "ycom_S": 0.7 * height - 0.5}).to_csv(
+            folder / "model_ts.csv", index=False)
+        (folder / "alignment.json").write_text('{"base_offset": 0.5}')
+        for key in files:
+            files[key].append(str(folder / f"{key}.{'json' if key == 'alignment' else 'csv'}"))
+    rows = summary.load_rows(["big", "small"], [3.0, 1.5], files["dem_ts"], files["dem_prof"], files["model_ts"],
+                             files["alignment"])
+    assert [row["size_ratio"] for row in rows] == [1.5, 3.0]
+    assert rows[0]["height"] == pytest.approx(10.0, abs=0.5) and rows[1]["height"] == pytest.approx(12.0, abs=0.5)
+    assert (rows[0]["model"]["ycom_L"] - rows[0]["dem"]["ycom_L"]).iloc[0] == pytest.approx(0.0)  # offset applied
+    pd.DataFrame({"quantity": ["ycom_L", "ycom_S", "f_L_profile"], "dem_noise": [0.004, 0.006, 0.05]}).to_csv(
+        tmp_path / "noise.csv", index=False)
+    noise = summary.seed_noise(tmp_path / "noise.csv")
+    assert noise == {"ycom_L": 0.004, "ycom_S": 0.006}
+    summary.figure(rows, noise, tmp_path / "summary.png")
+    assert plt.imread(tmp_path / "summary.png").shape[1] > 1.8 * plt.imread(tmp_path / "summary.png").shape[0]

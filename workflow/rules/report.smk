@@ -1,6 +1,39 @@
 # Report stage: what spans scenes (results/report/, README "Outputs").
 
 
+# The validation summary (ycom / h against t for every size ratio): per size ratio the paper's
+# large-near-base scene closest to f_L^T = 0.5, where the config calibrates (validation.yaml).
+_summary_scene = lambda names: min(names, key=lambda n: abs(SCENES[n]["dem_definition"]["f_large"] - 0.5))
+_paper_lnb = [n for n in SCENES if Path(SCENES[n]["path"]).parent.parent.name == "paper" and n in ONE_WAY_SCENES
+              and n not in REPLICAS and SCENES[n]["dem_definition"]["initial"] == "lnb"]
+YCOM_SUMMARY = {} if not CALIBRATION else {
+    r: _summary_scene([n for n in _paper_lnb if SCENES[n]["size_ratio"] == r])
+    for r in sorted({SCENES[n]["size_ratio"] for n in _paper_lnb})
+}
+
+
+if YCOM_SUMMARY:
+
+    rule ycom_summary:
+        input:
+            dem_timeseries=[dem_file(n, "timeseries.csv") for n in YCOM_SUMMARY.values()],
+            dem_profiles=[dem_file(n, "profiles.csv") for n in YCOM_SUMMARY.values()],
+            model_timeseries=[f"{RESULTS}/{n}/continuum/timeseries.csv" for n in YCOM_SUMMARY.values()],
+            alignment=[f"{RESULTS}/{n}/continuum/alignment.json" for n in YCOM_SUMMARY.values()],
+            **({"dem_noise": validation_outputs()["dem_noise"]} if "dem_noise" in validation_outputs() else {}),
+        output:
+            report(f"{RESULTS}/validation/ycom_summary.png", caption="../report/ycom_summary.rst", category="Validation"),
+        params:
+            scenes=list(YCOM_SUMMARY.values()),
+            size_ratios=list(YCOM_SUMMARY),
+        log:
+            f"{RESULTS}/validation/logs/ycom_summary.log",
+        conda:
+            "../../envs/continuum.yaml"
+        script:
+            "../scripts/ycom_summary.py"
+
+
 rule collect_metrics:
     input:
         metrics=expand(f"{RESULTS}/{{scene}}/comparison/metrics.csv", scene=SCENES),
@@ -27,6 +60,7 @@ rule html_report:
         figure=rules.collect_metrics.output.figure,
         figures=expand(f"{RESULTS}/{{scene}}/figures/{{figure}}.png", scene=SCENES, figure=FIGURES),
         **validation_outputs(),
+        **({"ycom_summary": f"{RESULTS}/validation/ycom_summary.png"} if YCOM_SUMMARY else {}),
     output:
         f"{RESULTS}/report/report.html",
     params:
@@ -42,7 +76,7 @@ rule html_report:
 # The README's default-run numbers and figures (docs/default_run/), from the default config's
 # results only: another scene set would overwrite them with numbers of other scenes.
 DOCS = REPO / "docs/default_run"
-DEFAULT_SCENES = yaml.safe_load((REPO / "workflow/config/default.yaml").read_text())["scenes"]
+DEFAULT_SCENES = ["workflow/scenes/default/*.yaml"]  # workflow/config/default.yaml
 _mixtures = [n for n in SCENES if SCENES[n]["dem"] and SCENES[n]["continuum"] and not SCENES[n]["monodisperse"]]
 _monos = [n for n in SCENES if SCENES[n]["dem"] and SCENES[n]["continuum"] and SCENES[n]["monodisperse"]]
 DOCS_FIGURES = {f"{DOCS}/error_vs_runtime.png": f"{RESULTS}/report/error_vs_runtime.png"}
@@ -61,7 +95,7 @@ if config["scenes"] == DEFAULT_SCENES:
         """Target: docs/default_run/ (summary.csv, summary.md, the README's figures) from this run."""
         input:
             metrics=rules.collect_metrics.output.metrics,
-            profiles=[f"{RESULTS}/{scene}/{source}/profiles.csv" for scene in SCENES for source in sources_of(scene)],
+            profiles=[f"{RESULTS}/{scene}/{source}/profiles.csv" for scene in SCENES for source in PLAN.sources_of(scene)],
             figures=list(DOCS_FIGURES.values()),
         output:
             table=f"{DOCS}/summary.csv",

@@ -10,7 +10,6 @@ writes into docs/default_run/:
     *.png         copies of the run's figures that the README shows
 Every file is written under a temporary name and renamed, so none is ever half-written.
 """
-from __future__ import annotations
 
 import math
 import os

@@ -70,6 +70,9 @@ def validation_section(files: dict, report_dir: Path) -> list:
                   f"<p>Training scenes: {html.escape(', '.join(calibration['training']))}. Fitted: "
                   f"{html.escape(fitted)}; frozen from DEM measurement: {html.escape(frozen)}.</p>",
                   table(files["validation_table"])]
+    if "ycom_summary" in files:
+        parts += ["<h2>Every size ratio: species centre of mass against time</h2>",
+                  caption(report_dir, "ycom_summary"), image(files["ycom_summary"])]
     if "dem_noise" in files:
         parts += ["<h2>Seed-to-seed DEM noise</h2>", caption(report_dir, "dem_noise"), table(files["dem_noise"])]
     return parts
@@ -118,7 +121,7 @@ def main(metrics_csv, runtime_csv, runtime_png, figures, report_dir, out, valida
 
 if __name__ == "__main__":
     validation_keys = ("rheology_table", "rheology_figure", "calibration", "validation_table", "dem_noise",
-                       "solids_fraction_table", "solids_fraction_figure")
+                       "solids_fraction_table", "solids_fraction_figure", "ycom_summary")
     main(snakemake.input.metrics, snakemake.input.table, snakemake.input.figure, snakemake.input.figures,
          snakemake.params.report_dir, snakemake.output[0],
          {key: snakemake.input[key] for key in validation_keys if key in snakemake.input.keys()})

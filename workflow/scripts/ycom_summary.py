@@ -6,7 +6,6 @@ scenes of the config (the rule picks them). h is the DEM layer height (the norm 
 errors). The band is DEM's seed-to-seed noise where the config measured it (dem_noise.csv,
 already in units of h, applied to every scene as an estimate), else its window-to-window noise.
 """
-from __future__ import annotations
 
 import math
 
