@@ -1,4 +1,4 @@
-"""The data contract (SPEC "Outputs"): column order of the tidy CSVs and safe writers.
+"""The data contract (README "Outputs"): column order of the tidy CSVs and safe writers.
 
 profiles.csv    one row per (source, t, y):  source, t, y, f_L, v_x, phi, P, tau, I, gammadot
 timeseries.csv  one row per (source, t):     source, t, ycom_L, ycom_S, v_avg

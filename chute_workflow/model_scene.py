@@ -1,6 +1,6 @@
 """The scene the continuum model runs, prepared from the user's scene and its DEM.
 
-Continuum-only scene: the scene as given. Scene with DEM (SPEC, paper SM2): the model
+Continuum-only scene: the scene as given. Scene with DEM (docs/model.md, paper SM2): the model
 starts from the DEM's profile of the first averaging window (t = 2) and holds the same
 amount of material as the DEM layer:
 - lnb, snb, mixed: a sigmoid f_L(y) = f_b + (f_t - f_b) / (1 + exp(-(y - y0) / w)) fitted

@@ -14,7 +14,7 @@ dilatancy, plus the segregation-diffusion equation) for one scene and write the 
 files DIR/profiles.csv, DIR/timeseries.csv (source = continuum) and DIR/run.json (every
 parameter used, solver statistics, wall and CPU time, conservation error, status).
 
-The scene is a YAML file with the fixed keys of SPEC.md (name, size_ratio, f_large,
+The scene is a YAML file with the fixed keys of the README's "Scenes" (name, size_ratio, f_large,
 angle_deg, layer_height, initial, t_end, output_every), optional `params` (closure parameter
 overrides: mu_s mu_m I0 phi_max beta a b c k A B c1 c2 R1 R2 a0 a1) and an optional
 `continuum:` mapping of numerics: cells (200), rtol (1e-6), atol (1e-7), eps (1e-4, stress

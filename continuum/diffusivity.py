@@ -3,7 +3,7 @@
     D = b |gammadot| d_mix^2,   d_mix = f_L d_L + f_S d_S
 
 b is not stated in the paper; default 0.04 ("values near 0.04 are common in the
-literature", SPEC), to be measured from DEM (mean-square displacement against gammadot d_mix^2).
+literature"), to be measured from DEM (mean-square displacement against gammadot d_mix^2).
 """
 from __future__ import annotations
 

@@ -1,7 +1,7 @@
 """Finite-volume semi-discretisation of the chute model in the mass coordinate (see ``grid``).
 
 Unknowns per cell j (cell averages over [j dm, (j+1) dm]): the mixture velocity v_j and the
-large-species fraction f_j. In the mass coordinate the equations of SPEC become
+large-species fraction f_j. In the mass coordinate the equations of docs/model.md become
 
     dv/dt = g sin(theta) + (1 / rho_p) d tau / dm                              (momentum)
     df/dt = - dJ/dm,  J = phi f v_seg - phi^2 D df/dm                          (large species)

@@ -43,7 +43,7 @@ The paper set, name by name, with the source of each value:
     a        0.0               NOT in the paper: stress anisotropy P = (1 - a tan theta) * weight;
                                0 = isotropic placeholder; calibrated: measured from DEM P / sigma_yy
     b        0.04              NOT in the paper: D = b gammadot d_mix^2 (diffusivity.py); "values
-                               near 0.04 are common in the literature" (SPEC); calibrated: measured
+                               near 0.04 are common in the literature"; calibrated: measured
                                from the DEM vertical mean-square displacement
     c        3.0               NOT in the paper: drag coefficient in F = c pi eta d v (drag.py); 3 is
                                the Stokes value; calibrated: fitted on the training scenes

@@ -1,7 +1,7 @@
 """Initial geometry: the frozen bumpy base and the flowing spheres on lattice planes above it.
 
 Base (frozen spheres), two tiers, both disordered (a lattice base lets the layer slide or
-crystallise, SPEC):
+crystallise):
   carpet  a jammed layer of small spheres (d_s and 0.8 d_s, projected area fraction 0.82)
           on the floor: its widest gap (0.32 d_s measured) stops every flowing sphere;
   bumps   spheres of the largest flowing diameter d_L covering half the area on top of it,

@@ -63,7 +63,7 @@ properties:
     type: boolean
     default: false
   results:
-    description: folder that receives every output (SPEC layout below it)
+    description: folder that receives every output (the layout of the README's "Outputs" below it)
     type: string
     default: results
   one_way:

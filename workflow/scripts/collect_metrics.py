@@ -1,4 +1,4 @@
-"""Metrics of all scenes in one table, and error against run time (SPEC "Outputs").
+"""Metrics of all scenes in one table, and error against run time (README "Outputs").
 
 error_vs_runtime.csv holds, per scene and model, the ycom and f_L profile errors beside
 what each side cost: DEM wall and CPU seconds with box and particle count, continuum wall

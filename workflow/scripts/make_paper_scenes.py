@@ -1,6 +1,6 @@
 """Write the paper's cases as scene files in three forms (python workflow/scripts/make_paper_scenes.py).
 
-Cases: SPEC "DEM setup" and the paper's figures 1-4 and SM5-6 (Kumawat, Sahu & Tripathi):
+Cases: the paper's DEM set-up and the paper's figures 1-4 and SM5-6 (Kumawat, Sahu & Tripathi):
 r = 1.5 LNB at f_L^T 0.25, 0.5, 0.75; SNB, mixed, LSLS, LSL (small sandwiched between large) at
 0.5; r = 1.25, 2.0, 2.5, 3.0 LNB at 0.5; r = 2.5 and 3.0 LNB at 0.25 and 0.75; all at 25 deg.
 
@@ -8,7 +8,7 @@ Forms:
 - full:    20 d x 20 d box, as in the paper; t_end 6000 (the paper's r = 1.5 LNB is steady by
            t ~ 6000). For a cluster.
 - reduced: 10 d x 10 d box (12 x 12 for r >= 2.5, so a large sphere is not a third of the box),
-           t_end 1000: under an hour on 2 cores (SPEC cost: ~1800 atoms take ~20 min per 1000
+           t_end 1000: under an hour on 2 cores (measured cost: ~1800 atoms take ~20 min per 1000
            time units on one core).
 - tiny:    6 d x 6 d box, thin layer, t_end 20: minutes in CI, a smoke test of every arrangement.
 Layer heights: the paper gives only "box height about 15 d_L" and 25 d to 30 d at r = 1.5 (25 d

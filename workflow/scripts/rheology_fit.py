@@ -23,7 +23,7 @@ free surface, where the local rheology is known to fail). Across all layers:
   (the sphere stays within about a diameter, where D is that of its bin); then b per layer is the
   least-squares slope of D_y against |gammadot| d^2 over its bulk bins, and b their mean with
   its standard error across layers.
-Published values (SPEC, the paper's table SM1 from Tripathi & Khakhar 2011) sit beside each fit.
+Published values (the paper's table SM1 from Tripathi & Khakhar 2011) sit beside each fit.
 """
 import math
 import sys
@@ -49,8 +49,8 @@ PUBLISHED = {
     "I0": (0.434, "paper table SM1"),
     "phi_max": (0.59, "paper table SM1"),
     "beta": (0.16, "paper table SM1"),
-    "a": (float("nan"), "not stated in the paper (SPEC)"),
-    "b": (0.04, "not stated in the paper; values near 0.04 are common in the literature (SPEC)"),
+    "a": (float("nan"), "not stated in the paper"),
+    "b": (0.04, "not stated in the paper; values near 0.04 are common in the literature"),
 }
 
 

@@ -1,4 +1,4 @@
-"""Check the solids-fraction law of the model against bidisperse DEM (SPEC "Dilatancy").
+"""Check the solids-fraction law of the model against bidisperse DEM (docs/model.md, "dilatancy").
 
 The model takes phi = g(f_L) (phi_max - beta I), g(f) = 1 - (a0 + a1) f + a0 f^2 + a1 f^3,
 with (a0, a1) by size ratio r from the paper's table SM2 (continuum.dilatancy). From each DEM

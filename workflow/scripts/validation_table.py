@@ -1,4 +1,4 @@
-"""The validation table (SPEC results/validation/validation_metrics.csv): one row per scene with
+"""The validation table (results/validation/validation_metrics.csv, README "Validation campaign"): one row per scene with
 its role, the model's errors against DEM, the DEM noise beside them, and both costs.
 
 Roles: `training` (the closures c, k were fitted on it), `replica` (another DEM seed of a
