@@ -59,9 +59,13 @@ if ! munge -n </dev/null 2>/dev/null | unmunge >/dev/null 2>&1; then
     for _ in $(seq 50); do munge -n </dev/null 2>/dev/null | unmunge >/dev/null 2>&1 && break; sleep 0.1; done
 fi
 
-CPUS=$(nproc)
-# what slurmd sees, less 1 GB for the system, so a job's --mem never exceeds the node's
-MEM_MB=$(( $(slurmd -C | sed -n 's/.*RealMemory=\([0-9]*\).*/\1/p') - 1000 ))
+# The node as slurmd sees the hardware (not `nproc`, which follows OMP_NUM_THREADS), with
+# 1 GB of memory left to the system so a job's --mem never exceeds the node's.
+HARDWARE=$(slurmd -C | head -n 1)
+field() { sed -n "s/.*$1=\([0-9]*\).*/\1/p" <<<"$HARDWARE"; }
+CPUS=$(field CPUs)
+MEM_MB=$(( $(field RealMemory) - 1000 ))
+LAYOUT="Boards=$(field Boards) SocketsPerBoard=$(field SocketsPerBoard) CoresPerSocket=$(field CoresPerSocket) ThreadsPerCore=$(field ThreadsPerCore)"
 install -d -m 0755 "$CONF_DIR" "$STATE" "$STATE/ctld" "$STATE/d" "$LOGS"
 CONF="$CONF_DIR/slurm.conf"
 NEW_CONF=$(mktemp)
@@ -95,7 +99,7 @@ SlurmctldTimeout=30
 SlurmdTimeout=30
 InactiveLimit=0
 KillWait=10
-NodeName=$NODE CPUs=$CPUS RealMemory=$MEM_MB State=UNKNOWN
+NodeName=$NODE CPUs=$CPUS $LAYOUT RealMemory=$MEM_MB State=UNKNOWN
 PartitionName=debug Nodes=$NODE Default=YES MaxTime=INFINITE State=UP OverSubscribe=NO
 EOF
 

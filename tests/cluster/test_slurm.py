@@ -36,6 +36,9 @@ def cluster():
     if done.returncode == 3:
         pytest.skip(f"SLURM cannot be installed here (apt-get failed): {done.stderr.strip()[-500:]}")
     assert done.returncode == 0, f"SLURM did not start:\n{done.stdout}\n{done.stderr}"
+    cpus = int(subprocess.run(["sinfo", "-h", "-o", "%c"], capture_output=True, text=True).stdout.split()[0])
+    # fewer CPUs than ranks: the DEM job would wait forever ("PartitionConfig"), so say it now
+    assert cpus >= RANKS, f"the test cluster has {cpus} CPU(s), the DEM test needs {RANKS}"
     return done.stdout
 
 
