@@ -58,7 +58,9 @@ def write_config(work, **extra):
 def slurm_run(cluster, tmp_path_factory):
     work = tmp_path_factory.mktemp("slurm")
     config = write_config(work)
-    done = run_snakemake("--profile", str(PROFILE), "--configfile", str(config), workdir=work, timeout=1500)
+    # 8 min measured on this project's 2 cores while other work ran; the limit only stops a hang
+    # (the 2 ranks of ci-mono settled at 0.35 time units/s at a load of 5, 0.03 to 0.09 at 10-15)
+    done = run_snakemake("--profile", str(PROFILE), "--configfile", str(config), workdir=work, timeout=3600)
     return work, done.stdout + done.stderr
 
 
@@ -71,7 +73,7 @@ def local_on_same_dem(slurm_run, tmp_path_factory):
                   "--config", f"dem_archive={archive}", workdir=work)
     local = tmp_path_factory.mktemp("local")
     config = write_config(local, dem_archive=str(archive))
-    done = run_snakemake("--cores", "2", "--configfile", str(config), workdir=local, timeout=900)
+    done = run_snakemake("--cores", "2", "--configfile", str(config), workdir=local, timeout=1800)
     assert "rule dem_run" not in done.stdout  # the archive was read, no DEM reran
     return local
 
