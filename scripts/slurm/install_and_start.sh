@@ -91,8 +91,9 @@ SelectType=select/cons_tres
 SelectTypeParameters=CR_Core_Memory
 MpiDefault=none
 ReturnToService=2
-# finished jobs stay visible to squeue for 10 min (the plugin's squeue status needs >= 120 s)
-MinJobAge=600
+# finished jobs stay visible to squeue and scontrol for 2 h: the plugin's squeue status needs
+# >= 120 s, and the test reads each job's tasks after the whole run
+MinJobAge=7200
 SchedulerType=sched/backfill
 SchedulerParameters=batch_sched_delay=0,sched_min_interval=0
 SlurmctldTimeout=30
