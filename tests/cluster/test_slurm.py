@@ -10,6 +10,7 @@ import os
 import re
 import shutil
 import subprocess
+import sys
 
 import pandas as pd
 import pytest
@@ -115,7 +116,7 @@ def test_dem_inputs_equal_a_local_generation_and_the_flow_is_sound(slurm_run, tm
     work, _ = slurm_run
     for name in DEM_SCENES:
         here = tmp_path / name
-        subprocess.run(["python", "-m", "lammps_inputs", "generate", str(work / "scenes" / f"{name}.yaml"),
+        subprocess.run([sys.executable, "-m", "lammps_inputs", "generate", str(work / "scenes" / f"{name}.yaml"),
                         "--out", str(here)], check=True, cwd=REPO, capture_output=True)
         for path in here.iterdir():
             assert path.read_bytes() == (work / "results" / name / "dem" / path.name).read_bytes(), path.name
