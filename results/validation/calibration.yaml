@@ -1,7 +1,7 @@
 params:
   a: 0.0833374
   b: 0.039646
-  c: 1.0086198472694665
+  c: 0.9914538195011606
 closures: paper
 training:
 - r1.5-lnb-f0.50-reduced
@@ -12,8 +12,8 @@ frozen_from_measurement:
 - b
 objective: sum over training scenes and species of the mean squared ycom change error
   / h^2
-ycom_change_rms_error: 0.013247826385710938
-evaluations: 30
+ycom_change_rms_error: 0.013428245074233465
+evaluations: 28
 converged: true
 provenance:
   training_dem:
@@ -48,5 +48,5 @@ provenance:
       std_error: 0.00121491
       n_points: 86
       angles_deg: 22 23 24 25 26 27 28
-  date: '2026-12-16T16:50:33Z'
-  commit: 846202c48b1d3fa8767268ffa07f699d98af3602
+  date: '2026-12-16T17:12:34Z'
+  commit: d8138b83d8f8a6c4f58e918acf2643712afa9006-dirty
