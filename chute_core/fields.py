@@ -179,7 +179,7 @@ FIELDS: tuple[Field, ...] = (
        default=DERIVED, unit="(d/g)^1/2", low=0.0, low_open=True),
     _f("dem", "restart_every", "number", "interval of restart files (default: about 20)", "dem",
        default=DERIVED, unit="(d/g)^1/2", low=0.0, low_open=True, rule="a multiple of output_every"),
-    _f("dem", "snapshots_every", "number", "interval of particle dumps (unset: none)", "dem",
+    _f("dem", "snapshots_every", "number", "interval of particle dumps snapshot.<step>.dump (id, type, radius, position, velocity: OVITO reads them; unset: none)", "dem",
        unit="(d/g)^1/2", low=0.0, low_open=True, rule="a multiple of dt"),
     _f("dem", "bin_width", "number", "height of the binning slabs", "dem", default=0.5, unit="d", low=0.0,
        low_open=True, rule="<= layer_height / 4"),

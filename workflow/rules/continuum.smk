@@ -43,6 +43,7 @@ rule continuum_run:
         run=f"{RESULTS}/{{scene}}/{{model}}/run.json",
     params:
         out=lambda wildcards: f"{scene_dir(wildcards)}/{wildcards.model}",
+        console=CONSOLE,
     wildcard_constraints:
         model="continuum|continuum_oneway",
     log:
@@ -56,4 +57,6 @@ rule continuum_run:
     conda:
         "../../envs/continuum.yaml"
     shell:
-        "python -m continuum {input.scene} --out {params.out} --quiet > {log} 2>&1"
+        # the log gets all of the solver's output, the console a progress line every 10 s
+        "python -m continuum {input.scene} --out {params.out} 2>&1"
+        " | python {params.console} progress --label '{wildcards.scene} {wildcards.model}' --log {log}"

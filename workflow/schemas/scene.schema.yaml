@@ -289,7 +289,8 @@ properties:
         type: number
         exclusiveMinimum: 0.0
       snapshots_every:
-        description: 'interval of particle dumps (unset: none) [(d/g)^1/2] (a multiple of dt)'
+        description: 'interval of particle dumps snapshot.<step>.dump (id, type, radius, position, velocity:
+          OVITO reads them; unset: none) [(d/g)^1/2] (a multiple of dt)'
         type: number
         exclusiveMinimum: 0.0
       bin_width:
