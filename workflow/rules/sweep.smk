@@ -26,7 +26,9 @@ rule sweep:
         f"{RESULTS}/sweeps/{{sweep}}/sweep.log",
     benchmark:
         f"{RESULTS}/sweeps/{{sweep}}/benchmark.tsv"
-    threads: workflow.cores
+    # not workflow.cores: a cluster profile gives no --cores, and reading it then fails the
+    # whole workflow at load; Snakemake caps a rule's threads at --cores where it runs locally
+    threads: 2
     resources:
         mem_mb=2000,
         runtime=60,
