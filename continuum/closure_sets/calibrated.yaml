@@ -34,7 +34,7 @@ provenance:
       timeseries_sha256: 30c82679c033051aec0057c14e588458150bf46f44ac2a1c3617c2d58dce981b
   measured:
     table: results/validation/rheology_fit.csv
-    table_sha256: 5a0b97a63133ea3f1d8e1f55b17bb072d205cedb6907505230fbeff25545561b
+    table_sha256: 34bd1d0a2f9eab9f9877169cafabd008067cfc7d53c57605789bcc95df4d58ec
     layers:
     - mono-theta21
     - mono-theta22
@@ -52,5 +52,5 @@ provenance:
       std_error: 0.00121491
       n_points: 86
       angles_deg: 22 23 24 25 26 27 28
-  date: '2026-12-16T17:12:34Z'
-  commit: d8138b83d8f8a6c4f58e918acf2643712afa9006-dirty
+  date: '2026-12-16T17:18:53Z'
+  commit: 0bac42934fa766df8034e386636ec13cfec55aa6-dirty
