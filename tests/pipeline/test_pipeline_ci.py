@@ -78,7 +78,8 @@ def test_contract_files_of_each_source(results, name):
         if mono and source == "dem":
             assert prof["f_L"].isna().all()  # one species: nothing to bin, nothing invented
         else:
-            assert prof["f_L"].between(0, 1).all()
+            # bounds to round-off: a window mean of the interpolant may sit 1e-20 below 0
+            assert prof["f_L"].between(-1e-12, 1 + 1e-12).all()
         assert prof["phi"].between(0.0, 0.75).all()
         top = prof["y"].max()
         bulk = prof[(prof["y"] > top / 3) & (prof["y"] < 2 * top / 3)]["phi"]
