@@ -30,6 +30,9 @@ from chute_core.yamlfile import load_yaml
 DEM_KEYS = ("size_ratio", "f_large", "angle_deg", "layer_height", "initial", "t_end", "output_every", "dem")
 DEM_PARTS = ("profiles.csv", "timeseries.csv", "run.json")
 FIGURES = ["f_L_profiles", "v_x_profiles", "ycom", "v_avg", "I_tau_profiles"]
+# One species: no f_L to draw and no second centre of mass, so no such figures.
+SPECIES_FIGURES = ("f_L_profiles", "ycom")
+SINGLE_SPECIES_FIGURES = [name for name in FIGURES if name not in SPECIES_FIGURES]
 
 
 class PlanError(ValueError):
@@ -257,6 +260,10 @@ class Plan:
             return f"{self.results}/{scene}/benchmarks/dem_run.tsv"
         return f"{self.results}/{scene}/dem/{part}"
 
+    def figures_of(self, scene: str) -> list[str]:
+        """The figures a scene gets: all of FIGURES for a mixture, none of species for one species."""
+        return SINGLE_SPECIES_FIGURES if self.scenes[scene]["monodisperse"] else list(FIGURES)
+
     def sources_of(self, scene: str) -> list[str]:
         """The model outputs a scene has: some of dem, continuum, continuum_oneway."""
         sources = []
@@ -348,7 +355,8 @@ class Plan:
     def final_outputs(self) -> list[str]:
         results = self.results
         per_scene = [f"{results}/{scene}/comparison/metrics.csv" for scene in self.scenes]
-        per_scene += [f"{results}/{scene}/figures/{figure}.png" for scene in self.scenes for figure in FIGURES]
+        per_scene += [f"{results}/{scene}/figures/{figure}.png" for scene in self.scenes
+                      for figure in self.figures_of(scene)]
         spanning = [f"{results}/report/{name}" for name in
                     ("metrics.csv", "error_vs_runtime.csv", "error_vs_runtime.png", "report.html")]
         return per_scene + spanning + list(self.validation_outputs().values())

@@ -42,7 +42,7 @@ def test_nothing_left_to_do_after_a_run(results):
 
 def test_changing_a_figure_setting_reruns_only_figures(results):
     _, planned = dry_run(results, "--config", "figure_times=3")
-    assert planned and planned <= {"figures", "html_report", "all"}, planned
+    assert planned and planned <= {"figures", "figures_single_species", "html_report", "all"}, planned
 
 
 def test_editing_a_model_key_never_reruns_dem(results):
@@ -111,10 +111,15 @@ def test_metrics_and_report(results):
     runtime = pd.read_csv(results / "report/error_vs_runtime.csv")
     assert {"ycom_L_error", "dem_wall_s", "continuum_wall_s", "continuum_cells", "dem_atoms"} <= set(runtime.columns)
     html = (results / "report/report.html").read_text()
-    assert html.count("<img") == 1 + 5 * len(SCENES)
+    single = {"ci-mono"}  # one species: no f_L and no species-ycom figure
+    assert html.count("<img") == 1 + 5 * len(SCENES) - 2 * len(single)
     for name in SCENES:
         for figure in ("f_L_profiles", "v_x_profiles", "ycom", "v_avg", "I_tau_profiles"):
-            assert (results / name / "figures" / f"{figure}.png").stat().st_size > 5000
+            path = results / name / "figures" / f"{figure}.png"
+            if name in single and figure in ("f_L_profiles", "ycom"):
+                assert not path.exists()
+            else:
+                assert path.stat().st_size > 5000
 
 
 def test_archived_dem_is_read_not_rerun(results, tmp_path):

@@ -35,7 +35,8 @@ def test_ci_plan_runs_each_engine_only_where_the_scene_asks():
     assert "alignment" not in plan.comparison_inputs("ci-model-only")
     assert plan.dem_file("ci-mono", "profiles.csv") == "results/ci-mono/dem/profiles.csv"
     outputs = plan.final_outputs()
-    assert "results/report/report.html" in outputs and "results/ci-mono/figures/ycom.png" in outputs
+    assert "results/report/report.html" in outputs and "results/ci-mono/figures/v_x_profiles.png" in outputs
+    assert "results/ci-mono/figures/ycom.png" not in outputs  # one species: no species-ycom figure
 
 
 def archive_run(archive, name, entry, status="complete"):

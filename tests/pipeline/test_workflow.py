@@ -51,7 +51,7 @@ def test_every_scene_set_plans(config, tmp_path):
                 and yaml.safe_load((archive / s["name"] / "scene.yaml").read_text()) == {k: s.get(k) for k in DEM_KEYS}}
     if settings.get("dem_archive_only"):  # DEM scenes without an archived run are left out
         scenes = [s for s in scenes if "dem" not in s or s["name"] in archived]
-    assert jobs["figures"] == jobs["compare"] == len(scenes)
+    assert jobs.get("figures", 0) + jobs.get("figures_single_species", 0) == jobs["compare"] == len(scenes)
     assert jobs.get("dem_run", 0) == sum("dem" in s and s["name"] not in archived for s in scenes)
     assert jobs["html_report"] == 1
 

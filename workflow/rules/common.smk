@@ -6,7 +6,7 @@ from pathlib import Path
 from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
-from chute_workflow.planning import DEM_PARTS, FIGURES, Plan, PlanError, alternatives
+from chute_workflow.planning import DEM_PARTS, FIGURES, SINGLE_SPECIES_FIGURES, Plan, PlanError, alternatives
 from chute_workflow.planning import check_config_files, check_config_keys
 
 REPO = Path(workflow.basedir)
@@ -44,10 +44,26 @@ frozen_closure_names = PLAN.frozen_closure_names
 unmeasured_pairs = PLAN.unmeasured_pairs
 validation_outputs = PLAN.validation_outputs
 final_outputs = PLAN.final_outputs
+figures_of = PLAN.figures_of
+SINGLE_SPECIES_SCENES = [name for name, s in SCENES.items() if s["monodisperse"]]
 
 
 wildcard_constraints:
     scene=alternatives(SCENES),
+
+
+def figure_outputs(names):
+    """The figures rule's outputs, each a report item captioned by its own .rst."""
+    return {
+        name: report(
+            f"{RESULTS}/{{scene}}/figures/{name}.png",
+            caption=f"../report/{name}.rst",
+            category="Scenes",
+            subcategory="{scene}",
+            labels={"scene": "{scene}", "figure": name},
+        )
+        for name in names
+    }
 
 
 def scene_file(wildcards):

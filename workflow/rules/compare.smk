@@ -20,21 +20,22 @@ rule figures:
         unpack(comparison_inputs),
         unpack(replica_series_input),
     output:
-        **{
-            name: report(
-                f"{RESULTS}/{{scene}}/figures/{name}.png",
-                caption=f"../report/{name}.rst",
-                category="Scenes",
-                subcategory="{scene}",
-                labels={"scene": "{scene}", "figure": name},
-            )
-            for name in FIGURES
-        },
+        **figure_outputs(FIGURES),
     params:
         figure_times=config["figure_times"],
+    wildcard_constraints:
+        scene=alternatives(set(SCENES) - set(SINGLE_SPECIES_SCENES)),
     log:
         f"{RESULTS}/{{scene}}/logs/figures.log",
     conda:
         "../../envs/continuum.yaml"
     script:
         "../scripts/figures.py"
+
+
+# One species: no f_L and no species-ycom figure (a line at 0, a single centre of mass).
+use rule figures as figures_single_species with:
+    output:
+        **figure_outputs(SINGLE_SPECIES_FIGURES),
+    wildcard_constraints:
+        scene=alternatives(SINGLE_SPECIES_SCENES),

@@ -58,7 +58,7 @@ rule html_report:
         metrics=rules.collect_metrics.output.metrics,
         table=rules.collect_metrics.output.table,
         figure=rules.collect_metrics.output.figure,
-        figures=expand(f"{RESULTS}/{{scene}}/figures/{{figure}}.png", scene=SCENES, figure=FIGURES),
+        figures=[f"{RESULTS}/{scene}/figures/{figure}.png" for scene in SCENES for figure in figures_of(scene)],
         **validation_outputs(),
         **({"ycom_summary": f"{RESULTS}/validation/ycom_summary.png"} if YCOM_SUMMARY else {}),
     output:

@@ -135,11 +135,13 @@ def series_figure(series, columns, path, title, ylabel, replicas=()):
 def main(scene, files, outputs, figure_times):
     profiles, series = load(files, "profiles"), load(files, "timeseries")
     times = pick_times(profiles, figure_times)
-    profile_figure(profiles, "f_L", times, outputs["f_L_profiles"], f"{scene}: large-species fraction")
+    if "f_L_profiles" in outputs:  # a mixture: one species has neither f_L nor a second ycom
+        profile_figure(profiles, "f_L", times, outputs["f_L_profiles"], f"{scene}: large-species fraction")
     profile_figure(profiles, "v_x", times, outputs["v_x_profiles"], f"{scene}: velocity")
     replicas = [pd.read_csv(path) for path in files.get("replica_timeseries") or []]
-    series_figure(series, [("ycom_L", SPECIES_COLOURS["L"], "large"), ("ycom_S", SPECIES_COLOURS["S"], "small")],
-                  outputs["ycom"], f"{scene}: species centre of mass", r"$y_{com}$ / $d$", replicas)
+    if "ycom" in outputs:
+        series_figure(series, [("ycom_L", SPECIES_COLOURS["L"], "large"), ("ycom_S", SPECIES_COLOURS["S"], "small")],
+                      outputs["ycom"], f"{scene}: species centre of mass", r"$y_{com}$ / $d$", replicas)
     series_figure(series, [("v_avg", "k", "")], outputs["v_avg"], f"{scene}: depth-averaged velocity",
                   r"$v_{avg}$ / $(gd)^{1/2}$")
     fig, axes = plt.subplots(1, 2, figsize=(8.6, 4), sharey=True)
