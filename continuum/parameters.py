@@ -67,7 +67,7 @@ from typing import Any, Mapping
 import yaml
 
 from .dilatancy import g_coefficients
-from chute_core.fields import static_default
+from chute_core.fields import check_section, static_default
 from chute_core.scene import Scene, SceneError
 
 
@@ -201,15 +201,8 @@ def parameters_for(scene: Scene, warn=None) -> Parameters:
     a0 and a1 in ``params``.
     """
     closures = closure_set_of(scene)
-    overrides = dict(scene.params)
-    unknown = sorted(set(overrides) - set(KNOWN_NAMES))
-    if unknown:
-        raise SceneError(f"scene '{scene.name}': field 'params' has unknown name(s) {unknown} "
-                         f"(known: {', '.join(KNOWN_NAMES)})")
-    for key, value in overrides.items():
-        if not _finite_number(value):
-            raise SceneError(f"scene '{scene.name}': field 'params.{key}' must be a finite number, "
-                             f"got {value!r}")
+    # unknown names (with the nearest one), types and single-field ranges: the field table's
+    overrides = check_section(scene.params, "params", scene.name)
     if scene.monodisperse:
         a0 = a1 = 0.0
     elif "a0" in overrides and "a1" in overrides:
