@@ -53,6 +53,7 @@ localrules:
     continuum_oneway_scene,
     compare,
     figures,
+    figures_single_species,
     collect_metrics,
     html_report,
     rheology_fit,

@@ -134,3 +134,20 @@ def test_invalid_replica_stops_before_any_job(tmp_path, replicas, changes, extra
     done = run_snakemake("-n", "--configfile", str(config), workdir=tmp_path / "work", check=False)
     message = done.stdout + done.stderr
     assert done.returncode != 0 and all(word in message for word in words), message[-2000:]
+
+
+# The jobs worth a cluster job (hours of DEM, minutes of model or fitting); every other rule
+# takes seconds and must be a local rule, or a cluster run queues each figure as a SLURM job.
+HEAVY_RULES = {"dem_run", "continuum_run", "calibrate", "sweep"}
+
+
+def test_every_light_rule_is_a_local_rule():
+    sources = [REPO / "Snakefile", *sorted((REPO / "workflow/rules").glob("*.smk"))]
+    text = "\n".join(path.read_text() for path in sources)
+    rules = set(re.findall(r"^\s*rule (\w+):", text, re.M)) | set(re.findall(r"^\s*use rule \w+ as (\w+)", text, re.M))
+    local = {name for block in re.findall(r"^\s*localrules:\n((?:\s+\w+,?\n)+)", text, re.M)
+             for name in re.findall(r"\w+", block)}
+    assert HEAVY_RULES <= rules, HEAVY_RULES - rules
+    assert not local & HEAVY_RULES, local & HEAVY_RULES
+    assert rules - HEAVY_RULES == local - HEAVY_RULES, {"not local": rules - HEAVY_RULES - local,
+                                                        "local but no such rule": local - rules}

@@ -14,6 +14,9 @@ YCOM_SUMMARY = {} if not CALIBRATION else {
 
 if YCOM_SUMMARY:
 
+    localrules:
+        ycom_summary,
+
     rule ycom_summary:
         input:
             dem_timeseries=[dem_file(n, "timeseries.csv") for n in YCOM_SUMMARY.values()],
