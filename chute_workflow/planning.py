@@ -331,9 +331,11 @@ class Plan:
         }
 
     def replica_series_input(self, scene: str) -> dict:
-        """A reference scene's replica DEM ycom(t), for its ycom figure (none for other scenes)."""
-        return {"replica_timeseries": [self.dem_file(rep, "timeseries.csv")
-                                       for rep, ref in self.seed_pairs.items() if ref == scene]}
+        """A reference scene's replica DEM ycom(t) and profiles, for the seed spread in its ycom
+        and f_L figures (none for other scenes)."""
+        replicas = [rep for rep, ref in self.seed_pairs.items() if ref == scene]
+        return {"replica_timeseries": [self.dem_file(rep, "timeseries.csv") for rep in replicas],
+                "replica_profiles": [self.dem_file(rep, "profiles.csv") for rep in replicas]}
 
     def validation_outputs(self) -> dict:
         """What the validation stage makes under this config, by name."""

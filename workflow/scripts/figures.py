@@ -6,7 +6,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from matplotlib import ticker  # noqa: E402
+from matplotlib import patches, ticker  # noqa: E402
 import pandas as pd  # noqa: E402
 
 from chute_workflow.comparison import base_offset, model_in_dem_coordinates, window_noise  # noqa: E402
@@ -31,10 +31,14 @@ def load(files: dict, part: str) -> dict:
     return tables
 
 
+def shared_times(profiles: dict) -> np.ndarray:
+    sets = [set(np.round(frame["t"].unique(), 6)) for frame in profiles.values()]
+    return np.array(sorted(set.intersection(*sets))) if sets else np.array([])
+
+
 def pick_times(profiles: dict, count: int) -> np.ndarray:
     """Times shared by the sources, spread roughly evenly in sqrt(t) (segregation is fast early)."""
-    sets = [set(np.round(frame["t"].unique(), 6)) for frame in profiles.values()]
-    common = np.array(sorted(set.intersection(*sets))) if sets else np.array([])
+    common = shared_times(profiles)
     common = common[common > 0] if (common > 0).any() else common
     if len(common) <= count:
         return common
@@ -57,20 +61,22 @@ def profile_axes(ax, profiles, column, times):
     ax.set_ylabel(LABELS["y"])
 
 
-def source_legend(ax, profiles):
+def source_legend(ax, profiles, seeds=1):
     handles = [plt.Line2D([], [], color="k", marker="o", ls="none", mfc="none", label="DEM")] if "dem" in profiles else []
     handles += [plt.Line2D([], [], color="k", ls=MODEL_STYLES[s][0], label=MODEL_STYLES[s][1])
                 for s in profiles if s in MODEL_STYLES]
+    if seeds > 1:
+        handles.append(patches.Patch(color="k", alpha=0.3, lw=0, label=f"DEM min–max of {seeds} seeds"))
     return handles
 
 
-def legends_outside(ax, profiles, times_legend=True):
+def legends_outside(ax, profiles, times_legend=True, seeds=1):
     """Time and source legends to the right of the axes, where they cover no DEM point."""
     if times_legend and ax.get_legend_handles_labels()[0]:
         first = ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1), title="time",
                           title_fontsize=7, borderaxespad=0)
         ax.add_artist(first)
-    ax.legend(handles=source_legend(ax, profiles), fontsize=7, loc="lower left", bbox_to_anchor=(1.02, 0),
+    ax.legend(handles=source_legend(ax, profiles, seeds), fontsize=7, loc="lower left", bbox_to_anchor=(1.02, 0),
               borderaxespad=0)
 
 
@@ -84,6 +90,71 @@ def profile_figure(profiles, column, times, path, title):
     profile_axes(ax, profiles, column, times)
     legends_outside(ax, profiles)
     ax.set_title(title, fontsize=9)
+    fig.tight_layout()
+    save(fig, path)
+
+
+def long_window(t: float, first: float, last: float) -> tuple:
+    """The span the long-window panel averages over around figure time t: t +- 10 % of the run,
+    at least t +- 10 (a 20-time-unit window), clipped to [first, last], the times every source
+    has, so DEM, model and seeds are averaged over the same span. Runs start at t = 0, so the
+    run length is last."""
+    half = max(0.1 * last, 10.0)
+    return max(t - half, first), min(t + half, last)
+
+
+def window_mean(frame: pd.DataFrame, column: str, window: tuple, heights: np.ndarray) -> np.ndarray:
+    """Mean over the output times in window of a column's profile at heights, each time
+    interpolated linearly in y and NaN outside its own layer, so a height near the surface is
+    averaged over the times that reach it."""
+    start, end = window
+    inside = frame[frame["t"].between(start - 1e-6, end + 1e-6)].dropna(subset=[column]).sort_values("y")
+    rows = [np.interp(heights, at["y"], at[column], left=np.nan, right=np.nan) for _, at in inside.groupby("t")]
+    return pd.DataFrame(rows, columns=range(len(heights))).mean().to_numpy()
+
+
+def seed_band(means) -> tuple:
+    """Lowest and highest of the seeds' window means at each height; NaN where a seed has none,
+    so the band is drawn only where every seed measures."""
+    stacked = np.vstack(means)
+    return stacked.min(axis=0), stacked.max(axis=0)
+
+
+def long_window_axes(ax, profiles, replicas, column, times):
+    """Each source's profile averaged over the long window around each figure time
+    (long_window), at the DEM bin centres; with replicas, the band between the DEM seeds."""
+    span = shared_times(profiles)
+    heights = np.sort(profiles["dem"]["y"].unique())
+    colours = plt.cm.viridis(np.linspace(0, 0.9, len(times)))
+    for t, colour in zip(times, colours):
+        window = long_window(t, span[0], span[-1])
+        label = f"t = {t:g} (mean {window[0]:g}–{window[1]:g})"
+        means = {source: window_mean(frame, column, window, heights) for source, frame in profiles.items()}
+        for source, mean in means.items():
+            if source == "dem":
+                ax.plot(mean, heights, "o", ms=3.5, mfc="none", color=colour, label=label)
+            else:
+                ax.plot(mean, heights, MODEL_STYLES[source][0], color=colour, lw=1.3)
+        if replicas:
+            low, high = seed_band([means["dem"], *(window_mean(f, column, window, heights) for f in replicas)])
+            ax.fill_betweenx(heights, low, high, color=colour, alpha=0.3, lw=0)
+    ax.set_xlabel(LABELS[column])
+
+
+def f_L_figure(profiles, replicas, times, path, title):
+    """f_L at the output times and, where there is DEM, beside it the same times averaged over a
+    long window: one 2-time-unit DEM window is too noisy to compare the model's shape with by eye."""
+    if "dem" not in profiles:
+        profile_figure(profiles, "f_L", times, path, title)
+        return
+    fig, (outputs, means) = plt.subplots(1, 2, figsize=(9.8, 4.4), sharey=True)
+    profile_axes(outputs, profiles, "f_L", times)
+    outputs.set_title("at the output times (2-time-unit windows)", fontsize=8)
+    long_window_axes(means, profiles, replicas, "f_L", times)
+    band = f"; band: min–max of {1 + len(replicas)} DEM seeds" if replicas else ""
+    means.set_title(f"mean over t ± max(10 % of run, 10), clipped to the run{band}", fontsize=8)
+    legends_outside(means, profiles, seeds=1 + len(replicas))
+    fig.suptitle(title, fontsize=9)
     fig.tight_layout()
     save(fig, path)
 
@@ -136,7 +207,8 @@ def main(scene, files, outputs, figure_times):
     profiles, series = load(files, "profiles"), load(files, "timeseries")
     times = pick_times(profiles, figure_times)
     if "f_L_profiles" in outputs:  # a mixture: one species has neither f_L nor a second ycom
-        profile_figure(profiles, "f_L", times, outputs["f_L_profiles"], f"{scene}: large-species fraction")
+        replica_profiles = [pd.read_csv(path) for path in files.get("replica_profiles") or []]
+        f_L_figure(profiles, replica_profiles, times, outputs["f_L_profiles"], f"{scene}: large-species fraction")
     profile_figure(profiles, "v_x", times, outputs["v_x_profiles"], f"{scene}: velocity")
     replicas = [pd.read_csv(path) for path in files.get("replica_timeseries") or []]
     if "ycom" in outputs:
