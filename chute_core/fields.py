@@ -96,6 +96,10 @@ FIELDS: tuple[Field, ...] = (
        "own DEM) | paper (the paper's values; a = 0, b = 0.04, c = 3, k = 0 where it states none) | the "
        "path of a calibration.yaml; sets and sources: continuum/README.md", "continuum",
        default="calibrated", rule="a set name or an existing calibration file (checked by continuum.parameters)"),
+    _f("", "segregation_form", "string", "form of the segregation flux: paper | asymmetric | size_ratio | "
+       "packing_drag | surface_bounded, or several joined by '+'; unset: the form of `closures` (equations "
+       "and sources: continuum/README.md)", "continuum", default=DERIVED,
+       rule="names of continuum.segregation_forms (checked by continuum.parameters)"),
     _f("", "params", "mapping", "overrides of closure parameters (section params), on top of `closures`",
        "continuum", default={}),
     _f("", "continuum", "mapping", "present: run the model on this scene (section continuum)", "continuum"),
@@ -117,8 +121,16 @@ FIELDS: tuple[Field, ...] = (
        default=DERIVED, low=0.0, low_open=True),
     _f("params", "c", "number", "drag coefficient: F_drag = c pi eta d v", "continuum", default=DERIVED,
        low=0.0, low_open=True),
-    _f("params", "k", "number", "asymmetry of the segregation flux: (1 - f_L)(1 + k f_L)", "continuum",
+    _f("params", "k", "number", "asymmetry of the segregation flux: (1 - f_L)(1 + k f_L) "
+       "(segregation_form asymmetric)", "continuum",
        default=DERIVED, low=-1.0, low_open=True),
+    _f("params", "q", "number", "size-ratio drag exponent: c(r) = c r^q (segregation_form size_ratio)",
+       "continuum", default=DERIVED, low=-5.0, high=5.0),
+    _f("params", "n_phi", "number", "packing drag exponent: c(phi) = c (phi / phi_max)^-n_phi "
+       "(segregation_form packing_drag)", "continuum", default=DERIVED, low=0.0, high=20.0),
+    _f("params", "ell", "number", "surface bound of v_seg: drag pressure floored at the weight of ell "
+       "mixture diameters (segregation_form surface_bounded)", "continuum", default=DERIVED, unit="d_mix",
+       low=0.0, high=100.0),
     _f("params", "A", "number", "lift term of alpha: 1 + (A - B r) tan theta", "continuum", default=DERIVED),
     _f("params", "B", "number", "lift term of alpha: 1 + (A - B r) tan theta", "continuum", default=DERIVED),
     _f("params", "c1", "number", "buoyancy ratio F(r): phi [1 - c1 e^(-r/R1)][1 + c2 e^(-r/R2)]",

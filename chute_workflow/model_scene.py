@@ -79,22 +79,24 @@ def no_initial_fit(raw: dict, initial_csv) -> dict:
 
 
 def prepare(scene_path, initial_csv, dem_profiles=None, dem_run=None, closures=None,
-            params=None) -> tuple[dict, dict]:
+            params=None, segregation_form=None) -> tuple[dict, dict]:
     """The continuum scene as a mapping and its alignment with DEM (empty without DEM); writes
     the initial profile used to initial_csv.
 
-    closures: the closure set to run on unless the scene names its own; params: values added
-    under `params` unless the scene sets them itself."""
+    closures, segregation_form: the closure set and form to run on unless the scene names its
+    own; params: values added under `params` unless the scene sets them itself."""
     raw = yaml.safe_load(Path(scene_path).read_text())
     raw["continuum"] = dict(raw.get("continuum") or {})
-    if closures and "closures" in raw:
-        logging.info("the scene names its own closures: %r (not %r)", raw["closures"], closures)
-    elif closures:
-        raw["closures"] = closures
+    for key, value in (("closures", closures), ("segregation_form", segregation_form)):
+        if value and key in raw:
+            logging.info("the scene names its own %s: %r (not %r)", key, raw[key], value)
+        elif value:
+            raw[key] = value
     if params:
         raw["params"] = {**params, **(raw.get("params") or {})}
     # the closures and params the model will run with (rest_heights uses phi_max, a0, a1)
-    scene = replace(load_scene(scene_path), params=raw.get("params") or {}, closures=raw.get("closures"))
+    scene = replace(load_scene(scene_path), params=raw.get("params") or {}, closures=raw.get("closures"),
+                    segregation_form=raw.get("segregation_form"))
     if dem_profiles is None:
         logging.info("continuum-only scene: run as given")
         return no_initial_fit(raw, initial_csv), {}

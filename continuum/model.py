@@ -20,7 +20,9 @@ the Jacobian is banded; it is built by finite differences of the face fluxes (2 
 per variable), and because the cell residual is a difference of face fluxes its columns
 telescope exactly as the residual does.
 
-The segregation flux is  U+ f- (1 - f+) + U- f+ (1 - f-), times (1 + k f_face), with U the
+The segregation flux is  U+ f- (1 - f+) + U- f+ (1 - f-), times the factor S > 0 of the
+scene's segregation form (``segregation_forms``: 1 in the paper's, 1 + k f_face in the
+asymmetric one, ...), with U the
 mobility of ``segregation_velocity`` and f-, f+ the values of f_L at the face from the cell
 below and the cell above (scheme ``continuum.scheme``):
   upwind  f- = f_lo, f+ = f_hi, the two cell averages: first order in dm;
@@ -46,6 +48,7 @@ from .dilatancy import g_of_f, solids_fraction
 from .friction import mu_of_I
 from .grid import MassGrid
 from .parameters import Parameters
+from .segregation_forms import FaceState, SegregationForm, form_named
 from .segregation_velocity import mobility
 
 FD_STEP = 1e-7  # relative finite-difference step of the Jacobian (about sqrt(machine eps))
@@ -85,12 +88,14 @@ class ChuteModel:
     def __init__(self, grid: MassGrid, params: Parameters, size_ratio: float, theta: float,
                  numerics: Numerics, solve_momentum: bool = True, solve_segregation: bool = True,
                  fixed_f: np.ndarray | None = None,
-                 prescribed_velocity: Callable[[float, np.ndarray], np.ndarray] | None = None):
+                 prescribed_velocity: Callable[[float, np.ndarray], np.ndarray] | None = None,
+                 form: SegregationForm = form_named("paper")):
         if not (solve_momentum or solve_segregation):
             raise ValueError("nothing to solve: neither momentum nor segregation")
         self.grid, self.p, self.r, self.theta, self.numerics = grid, params, size_ratio, theta, numerics
         self.solve_momentum, self.solve_segregation = solve_momentum, solve_segregation
         self.fixed_f = fixed_f
+        self.form = form
         self.prescribed_velocity = prescribed_velocity
         self.variables = tuple(name for name, on in (("v", solve_momentum), ("f", solve_segregation)) if on)
         self.nvar = len(self.variables)
@@ -181,7 +186,8 @@ class ChuteModel:
             below, above = self.face_values(f) if self.reach == 2 else (f_lower, f)
             carried = (np.maximum(u, 0.0) * below * (1.0 - above) + np.minimum(u, 0.0) * above * (1.0 - below))
             diffusive = local.phi ** 2 * diffusivity(local.gammadot, f_face, self.r, p.b) * (f - f_lower) / dm
-            flux = local.phi * carried * (1.0 + p.k * f_face) - diffusive
+            face = FaceState(f_face, local.phi, self.p_faces, mixture_diameter(f_face, self.r))
+            flux = local.phi * carried * self.form.factor(face, self.r, self.theta, p) - diffusive
             out[row, 1:n] = -flux[1:] / dm  # faces 0 and N carry no species flux
         return out
 

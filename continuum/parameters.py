@@ -6,7 +6,9 @@ the known ones). The sets:
 
     calibrated  (default) the paper set with the values the project's validation campaign
                 measured and fitted on its own DEM: a and b measured on steady monodisperse
-                layers, c fitted on training scenes with a and b frozen. The values and their
+                layers, and the segregation form chosen by cross-validation within the
+                training scenes with its constants (c and the form's own) fitted there, a and
+                b frozen. The form, the values and their
                 provenance (DEM runs, training scenes, rheology layers, date, commit) are in
                 ``continuum/closure_sets/calibrated.yaml``, the packaged copy of the committed
                 ``results/validation/calibration.yaml`` that the validation pipeline writes
@@ -28,9 +30,12 @@ in its docstring):
                                      g = 1 - (a0 + a1) f + a0 f^2 + a1 f^3                        phi_max, beta, a0, a1
     diffusivity (diffusivity.py)     D = b |gammadot| d_mix^2                                     b
     drag (drag.py)                   F = c pi eta d v                                             c
-    segregation velocity             v_seg = m_L g cos(theta) alpha (1 - f_L)(1 + k f_L) / (c pi eta d_L),
+    segregation velocity             v_seg = m_L g cos(theta) alpha (1 - f_L) S / (c pi eta d_L),
       (segregation_velocity.py)      alpha = [F(r) - 1][1 + (A - B r) tan(theta)],
-                                     F(r) = phi [1 - c1 exp(-r/R1)][1 + c2 exp(-r/R2)]           k, A, B, c1, c2, R1, R2
+                                     F(r) = phi [1 - c1 exp(-r/R1)][1 + c2 exp(-r/R2)]           A, B, c1, c2, R1, R2
+    its form S (segregation_forms/)  paper: S = 1; asymmetric: 1 + k f_L; size_ratio: r^-q;
+                                     packing_drag: (phi/phi_max)^n_phi; surface_bounded:
+                                     P / (P + phi rho_p g cos(theta) ell d_mix)                  k, q, n_phi, ell
 
 The paper set, name by name, with the source of each value:
 
@@ -48,8 +53,14 @@ The paper set, name by name, with the source of each value:
     c        3.0               NOT in the paper: drag coefficient in F = c pi eta d v (drag.py); 3 is
                                the Stokes value; calibrated: fitted on the training scenes
     k        0.0               NOT in the paper: v_seg factor (1 - f_L)(1 + k f_L)
-                               (segregation_velocity.py); 0 gives the plain (1 - f_L) form; fitted
-                               only where the calibration config asks (calibration.fit)
+                               (segregation_forms/asymmetric.py); 0 gives the plain (1 - f_L) form
+    q        0.0               NOT in the paper (ours): c(r) = c r^q (segregation_forms/size_ratio.py)
+    n_phi    0.0               NOT in the paper (ours): c(phi) = c (phi / phi_max)^-n_phi
+                               (segregation_forms/packing_drag.py)
+    ell      0.0               NOT in the paper (ours): v_seg bounded at the free surface
+                               (segregation_forms/surface_bounded.py)
+    k, q, n_phi and ell act only in their segregation form (scene key segregation_form); each
+    is 0 in the paper form, and fitted only where the calibration config names the form.
     A, B     0.027, 0.028      paper (Yennemadi & Khakhar 2023), lift term of alpha
     c1, c2   20.3, 2.11        paper (Yennemadi & Khakhar 2023 refit of Jing et al. 2020 F(r))
     R1, R2   0.25, 4.17        paper, same fit
@@ -67,6 +78,7 @@ from typing import Any, Mapping
 import yaml
 
 from .dilatancy import g_coefficients
+from .segregation_forms import DEFAULT_FORM, SegregationForm, check_parameters, form_named, neutral_values
 from chute_core.fields import check_section, static_default
 from chute_core.scene import Scene, SceneError
 
@@ -86,6 +98,9 @@ class Parameters:
     b: float = 0.04
     c: float = 3.0
     k: float = 0.0
+    q: float = 0.0
+    n_phi: float = 0.0
+    ell: float = 0.0
     A: float = 0.027
     B: float = 0.028
     c1: float = 20.3
@@ -118,11 +133,12 @@ class ClosureSet:
     values: Mapping[str, float]
     source: str
     provenance: Mapping[str, Any] = field(default_factory=dict)
+    form: str = DEFAULT_FORM  # the segregation form its values were fitted in
 
     def record(self, overrides: Mapping[str, Any]) -> dict[str, Any]:
-        """What run.json says about the closures: the set, its values, where they came from,
-        and the scene's own overrides on top."""
-        return {"set": self.name, "source": self.source, "values": dict(self.values),
+        """What run.json says about the closures: the set, its form and values, where they came
+        from, and the scene's own overrides on top."""
+        return {"set": self.name, "form": self.form, "source": self.source, "values": dict(self.values),
                 "provenance": dict(self.provenance), "overrides": dict(overrides)}
 
 
@@ -145,9 +161,14 @@ def read_calibration(text: str, name: str, source: str) -> ClosureSet:
     if wrong:
         raise ValueError(f"{source}: 'params' {wrong} are not finite numbers of "
                          f"{', '.join(CALIBRATABLE_NAMES)}")
+    form = data.get("form", DEFAULT_FORM)
+    try:
+        check_parameters(form_named(form), values)
+    except ValueError as err:
+        raise ValueError(f"{source}: field 'form' = {form!r}: {err}") from None
     provenance = {key: data[key] for key in ("training", "fitted", "frozen_from_measurement", "provenance",
-                                             "calibration") if key in data}
-    return ClosureSet(name, {k: float(v) for k, v in values.items()}, source, provenance)
+                                             "calibration", "uncertainty", "selection") if key in data}
+    return ClosureSet(name, {k: float(v) for k, v in values.items()}, source, provenance, form)
 
 
 def closure_set(choice: str, base_dir: Path | None = None) -> ClosureSet:
@@ -179,6 +200,16 @@ def closure_set_of(scene: Scene) -> ClosureSet:
     except ValueError as err:
         raise SceneError(f"scene '{scene.name}': field 'closures' = {choice!r}: {err}") from None
 
+def segregation_form_of(scene: Scene) -> SegregationForm:
+    """The form a scene runs: its key ``segregation_form``, else its closure set's form."""
+    name = scene.segregation_form if scene.segregation_form is not None else closure_set_of(scene).form
+    try:
+        return form_named(name)
+    except ValueError as err:
+        field_name = "segregation_form" if scene.segregation_form is not None else "closures"
+        raise SceneError(f"scene '{scene.name}': field '{field_name}': segregation form {name!r}: {err}") from None
+
+
 # name -> (test, allowed range as text); checked after overrides are applied.
 _RANGES = {
     "mu_s": (lambda p: p.mu_s > 0, "mu_s > 0"),
@@ -201,8 +232,13 @@ def parameters_for(scene: Scene, warn=None) -> Parameters:
     a0 and a1 in ``params``.
     """
     closures = closure_set_of(scene)
+    form = segregation_form_of(scene)
     # unknown names (with the nearest one), types and single-field ranges: the field table's
     overrides = check_section(scene.params, "params", scene.name)
+    try:
+        check_parameters(form, overrides)
+    except ValueError as err:
+        raise SceneError(f"scene '{scene.name}': {err}") from None
     if scene.monodisperse:
         a0 = a1 = 0.0
     elif "a0" in overrides and "a1" in overrides:
@@ -213,7 +249,9 @@ def parameters_for(scene: Scene, warn=None) -> Parameters:
         except ValueError as err:
             raise SceneError(f"scene '{scene.name}': field 'size_ratio' = {scene.size_ratio:g}: "
                              f"{err}; give both 'params.a0' and 'params.a1'") from None
-    params = replace(Parameters(a0=a0, a1=a1), **{**closures.values, **{k: float(v) for k, v in overrides.items()}})
+    # a closure set fitted in another form keeps its shared values (c, ...), not that form's own
+    values = neutral_values(form, {**closures.values, **{k: float(v) for k, v in overrides.items()}})
+    params = replace(Parameters(a0=a0, a1=a1), **values)
     for name, (ok, allowed) in _RANGES.items():
         if not ok(params):
             raise SceneError(f"scene '{scene.name}': field 'params.{name}' = {getattr(params, name)!r} "

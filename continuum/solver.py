@@ -36,7 +36,7 @@ from .grid import MassGrid
 from .initial import initial_state
 from .integrator import BandedBDF, IntegrationError, WallLimitReached
 from .model import ChuteModel, Numerics
-from .parameters import Parameters, closure_set_of, parameters_for
+from .parameters import Parameters, closure_set_of, parameters_for, segregation_form_of
 from .prescribed import PrescribedVelocity
 from chute_core.scene import Scene, SceneError, load_scene
 
@@ -121,7 +121,8 @@ def build_model(scene: Scene, params: Parameters, numerics: Numerics,
                          "to solve in a monodisperse scene (no segregation equation)")
     model = ChuteModel(grid, params, scene.size_ratio, scene.theta, numerics,
                        solve_momentum=prescribed is None, solve_segregation=segregating,
-                       fixed_f=None if segregating else f0, prescribed_velocity=prescribed)
+                       fixed_f=None if segregating else f0, prescribed_velocity=prescribed,
+                       form=segregation_form_of(scene))
     fields0 = {"v": np.zeros(numerics.cells), "f": f0}
     return model, model.join(**{k: fields0[k] for k in model.variables})
 
@@ -209,6 +210,7 @@ def solve(scene_or_path: Scene | str | Path | Mapping[str, Any], progress: Calla
         "completed": status not in ("failed", "stopped"), "t_reached": t_reached,
         "steady_state": steady,
         "parameters": params.as_dict(), "closures": closure_set_of(scene).record(scene.params),
+        "segregation_form": model.form.record(),
         "numerics": asdict(numerics),
         "average": {"enabled": numerics.average, "window": WINDOW,
                     "rule": "exact mean over (t - 2, t] of the BDF interpolant (3-point Gauss per step piece)"},

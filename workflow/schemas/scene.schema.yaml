@@ -91,6 +91,11 @@ properties:
       (the paper''s values; a = 0, b = 0.04, c = 3, k = 0 where it states none) | the path of a calibration.yaml;
       sets and sources: continuum/README.md (a set name or an existing calibration file (checked by continuum.parameters))'
     type: string
+  segregation_form:
+    description: 'form of the segregation flux: paper | asymmetric | size_ratio | packing_drag | surface_bounded,
+      or several joined by ''+''; unset: the form of `closures` (equations and sources: continuum/README.md)
+      (names of continuum.segregation_forms (checked by continuum.parameters))'
+    type: string
   params:
     description: overrides of closure parameters (section params), on top of `closures`
     type:
@@ -131,9 +136,25 @@ properties:
         type: number
         exclusiveMinimum: 0.0
       k:
-        description: 'asymmetry of the segregation flux: (1 - f_L)(1 + k f_L)'
+        description: 'asymmetry of the segregation flux: (1 - f_L)(1 + k f_L) (segregation_form asymmetric)'
         type: number
         exclusiveMinimum: -1.0
+      q:
+        description: 'size-ratio drag exponent: c(r) = c r^q (segregation_form size_ratio)'
+        type: number
+        minimum: -5.0
+        maximum: 5.0
+      n_phi:
+        description: 'packing drag exponent: c(phi) = c (phi / phi_max)^-n_phi (segregation_form packing_drag)'
+        type: number
+        minimum: 0.0
+        maximum: 20.0
+      ell:
+        description: 'surface bound of v_seg: drag pressure floored at the weight of ell mixture diameters
+          (segregation_form surface_bounded) [d_mix]'
+        type: number
+        minimum: 0.0
+        maximum: 100.0
       A:
         description: 'lift term of alpha: 1 + (A - B r) tan theta'
         type: number

@@ -1,0 +1,102 @@
+"""Forms of the segregation closure, one per module, chosen by the scene key ``segregation_form``.
+
+Every form multiplies the paper's segregation flux by a positive factor S at each face,
+
+    J_seg = phi U f_L (1 - f_L) S,   U = m_L g cos(theta) alpha / (c pi eta d_L)
+
+(``segregation_velocity``: v_seg = U (1 - f_L) S), so each keeps 0 <= f_L <= 1 and the
+conservation of the upwinded flux. The forms and the parameters each one adds to the paper's:
+
+    paper            S = 1                                   (c constant, k = 0: the paper as stated)
+    asymmetric       S = 1 + k f_L                           k
+    size_ratio       S = r^(-q)          (c(r) = c r^q)      q
+    packing_drag     S = (phi / phi_max)^n_phi               n_phi  (c(phi) = c (phi / phi_max)^-n_phi)
+    surface_bounded  S = P / (P + phi rho_p g cos(theta) ell d_mix)   ell
+
+Forms combine with '+' (``asymmetric+size_ratio``): their factors multiply. A parameter of a
+form the scene does not run is refused (``check_parameters``): it would change nothing, and a
+reader of the scene would think it did. Each module states its equation and its source.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from types import ModuleType
+from typing import Mapping
+
+import numpy as np
+
+from . import asymmetric, packing_drag, paper, size_ratio, surface_bounded
+
+MODULES: tuple[ModuleType, ...] = (paper, asymmetric, size_ratio, packing_drag, surface_bounded)
+FORMS: dict[str, ModuleType] = {module.NAME: module for module in MODULES}
+DEFAULT_FORM = paper.NAME
+ALLOWED = " | ".join(FORMS) + ", or several joined by '+' (e.g. asymmetric+size_ratio)"
+# Every parameter a form adds, with the value at which it leaves the paper's flux unchanged.
+NEUTRAL: dict[str, float] = {name: value for module in MODULES for name, value in module.NEUTRAL.items()}
+
+
+@dataclass(frozen=True)
+class FaceState:
+    """What a form may read at the faces (arrays of one shape): f_L, phi, P, d_mix."""
+
+    f_large: np.ndarray
+    phi: np.ndarray
+    pressure: np.ndarray
+    mixture_diameter: np.ndarray
+
+
+@dataclass(frozen=True)
+class SegregationForm:
+    """One form or a '+' combination of forms: the factor S and the parameters it adds."""
+
+    name: str
+    parts: tuple[ModuleType, ...]
+
+    @property
+    def parameters(self) -> tuple[str, ...]:
+        return tuple(name for part in self.parts for name in part.NEUTRAL)
+
+    @property
+    def equation(self) -> str:
+        return " x ".join(part.EQUATION for part in self.parts)
+
+    @property
+    def source(self) -> str:
+        return "; ".join(f"{part.NAME}: {part.SOURCE}" for part in self.parts)
+
+    def factor(self, face: FaceState, size_ratio: float, theta: float, params) -> np.ndarray:
+        result = np.ones_like(face.f_large)
+        for part in self.parts:
+            result = result * part.factor(face, size_ratio, theta, params)
+        return result
+
+    def record(self) -> dict:
+        return {"name": self.name, "equation": self.equation, "parameters": list(self.parameters),
+                "source": self.source}
+
+
+def form_named(name: str) -> SegregationForm:
+    """The form `name` ('paper', 'asymmetric', 'asymmetric+size_ratio', ...). Raises ValueError."""
+    if not isinstance(name, str) or not name:
+        raise ValueError(f"must be a form name (allowed: {ALLOWED})")
+    parts = name.split("+")
+    unknown = [part for part in parts if part not in FORMS]
+    if unknown:
+        raise ValueError(f"unknown form {', '.join(map(repr, unknown))} (allowed: {ALLOWED})")
+    if len(set(parts)) != len(parts) or (len(parts) > 1 and paper.NAME in parts):
+        raise ValueError(f"names a form twice, or 'paper' beside another form (allowed: {ALLOWED})")
+    return SegregationForm(name, tuple(FORMS[part] for part in parts))
+
+
+def check_parameters(form: SegregationForm, names) -> None:
+    """Refuse parameters of forms that `form` does not run. Raises ValueError naming them."""
+    idle = sorted(set(names) & set(NEUTRAL) - set(form.parameters))
+    if idle:
+        owners = {name: [m.NAME for m in MODULES if name in m.NEUTRAL][0] for name in idle}
+        raise ValueError(", ".join(f"'params.{name}' belongs to segregation_form {owners[name]}" for name in idle)
+                         + f", and this scene runs '{form.name}' (set segregation_form, or remove the parameter)")
+
+
+def neutral_values(form: SegregationForm, values: Mapping[str, float]) -> dict[str, float]:
+    """`values` with every parameter of the forms not run put back to its neutral value."""
+    return {**values, **{name: v for name, v in NEUTRAL.items() if name not in form.parameters}}

@@ -1,0 +1,23 @@
+"""A segregation velocity that stays bounded at the free surface.
+
+    S = P / (P + P_ell),   P_ell = phi rho_p g cos(theta) ell d_mix
+
+U ~ 1 / eta and eta = mu(I) P / |gammadot| vanish with P at the free surface, so the paper's
+v_seg grows without bound there and drives a large-only top layer that DEM does not show (a
+sphere at the surface still rests on its neighbours). Here the pressure that sets the drag is
+floored by the weight of a layer ell mixture diameters thick: v_seg is bounded at the
+surface and unchanged deep in the layer (P >> P_ell). The form is ours; ell = 0 is the paper.
+"""
+import math
+
+from chute_core.species import RHO_P
+
+NAME = "surface_bounded"
+EQUATION = "S = P / (P + phi rho_p g cos(theta) ell d_mix)"
+SOURCE = "ours: drag pressure floored at the weight of ell mixture diameters"
+NEUTRAL = {"ell": 0.0}
+
+
+def factor(face, size_ratio, theta, params):
+    floor = face.phi * RHO_P * math.cos(theta) * params.ell * face.mixture_diameter
+    return face.pressure / (face.pressure + floor)

@@ -1,0 +1,120 @@
+"""The segregation forms: each is the paper's flux at its neutral values, has the effect its
+equation states, keeps f_L in [0, 1] and the large solid conserved, and is refused where a
+scene gives it constants it does not run."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from chute_core.scene import SceneError, load_scene
+from continuum import run_scene
+from continuum.parameters import Parameters, parameters_for
+from continuum.segregation_forms import FORMS, NEUTRAL, FaceState, form_named
+from continuum.solver import build_model, numerics_for
+
+# One non-neutral value per form, large enough to move the flux by tens of per cent.
+ACTIVE = {"asymmetric": {"k": 1.5}, "size_ratio": {"q": 1.0}, "packing_drag": {"n_phi": 4.0},
+          "surface_bounded": {"ell": 2.0}}
+
+
+def model_of(scene_factory, form=None, **params):
+    raw = scene_factory(closures="paper", params=params, **({"segregation_form": form} if form else {}))
+    scene = load_scene(raw)
+    numerics, options = numerics_for(scene)
+    return build_model(scene, parameters_for(scene), numerics, options)[0]
+
+
+def sheared_state(model):
+    n = model.grid.cells
+    return model.join(v=np.linspace(0.3, 4.0, n), f=np.clip(np.linspace(1.1, -0.1, n), 0.0, 1.0))
+
+
+@pytest.mark.parametrize("form", sorted(set(FORMS) - {"paper"}))
+def test_a_form_at_its_neutral_values_is_the_paper_flux(scene_factory, form):
+    paper = model_of(scene_factory)
+    neutral = model_of(scene_factory, form, **{n: NEUTRAL[n] for n in form_named(form).parameters})
+    state = sheared_state(paper)
+    assert np.array_equal(neutral.rhs(0.0, state), paper.rhs(0.0, state))
+
+
+@pytest.mark.parametrize("form", sorted(ACTIVE))
+def test_an_active_form_changes_only_the_species_flux(scene_factory, form):
+    paper = model_of(scene_factory)
+    active = model_of(scene_factory, form, **ACTIVE[form])
+    state = sheared_state(paper)
+    change = (active.rhs(0.0, state) - paper.rhs(0.0, state)).reshape(-1, 2)
+    assert np.all(change[:, 0] == 0.0)  # momentum untouched
+    assert np.max(np.abs(change[:, 1])) > 0.05 * np.max(np.abs(paper.rhs(0.0, state).reshape(-1, 2)[:, 1]))
+
+
+def face(f, phi=0.58, pressure=1.0, d_mix=1.25):
+    f = np.asarray(f, dtype=float)
+    return FaceState(f, np.full_like(f, phi), np.full_like(f, pressure), np.full_like(f, d_mix))
+
+
+def test_each_factor_is_its_stated_equation():
+    f = np.linspace(0.0, 1.0, 5)
+    p = Parameters(k=1.5, q=0.8, n_phi=3.0, ell=2.0)
+    theta = math.radians(25)
+    assert np.allclose(form_named("asymmetric").factor(face(f), 2.0, theta, p), 1 + 1.5 * f)
+    assert np.allclose(form_named("size_ratio").factor(face(f), 2.0, theta, p), 2.0 ** -0.8)
+    assert np.allclose(form_named("packing_drag").factor(face(f, phi=0.5), 2.0, theta, p), (0.5 / 0.59) ** 3)
+    floor = 0.58 * (6 / math.pi) * math.cos(theta) * 2.0 * 1.25
+    assert np.allclose(form_named("surface_bounded").factor(face(f, pressure=3.0), 2.0, theta, p), 3 / (3 + floor))
+    combined = form_named("asymmetric+size_ratio")
+    assert combined.parameters == ("k", "q")
+    assert np.allclose(combined.factor(face(f), 2.0, theta, p), (1 + 1.5 * f) * 2.0 ** -0.8)
+
+
+def test_the_surface_bound_keeps_the_segregation_velocity_finite_where_p_vanishes():
+    """U ~ 1 / P near the free surface: times the factor it tends to a constant, not infinity;
+    deep in the layer (P >> the floor) the factor is 1."""
+    p, theta = Parameters(ell=1.0), math.radians(25)
+    pressures = np.array([1e-6, 1e-4, 1e-2])
+    bounded = form_named("surface_bounded").factor(face(np.full(3, 0.5), pressure=pressures), 1.5, theta, p) / pressures
+    assert bounded[0] == pytest.approx(bounded[1], rel=1e-3)  # U S ~ 1 / (P + floor): flat as P -> 0
+    deep = form_named("surface_bounded").factor(face(np.array([0.5]), pressure=1e4), 1.5, theta, p)
+    assert deep[0] == pytest.approx(1.0, abs=1e-3)
+
+
+@pytest.mark.parametrize("form", sorted(ACTIVE))
+def test_every_form_conserves_the_large_solid_and_keeps_bounds(scene_factory, tmp_path, form):
+    record = run_scene(scene_factory(closures="paper", segregation_form=form, params=ACTIVE[form],
+                                     t_end=200.0, continuum={"cells": 30}), tmp_path)
+    assert record["status"] in ("steady", "transient")
+    assert record["conservation"]["relative_error"] < 1e-12
+    assert -1e-12 <= record["bounds"]["f_min"] and record["bounds"]["f_max"] <= 1.0 + 1e-12  # to round-off
+    assert record["segregation_form"]["name"] == form
+
+
+def test_a_drag_that_grows_with_r_gives_a_less_segregated_steady_state(scene_factory, tmp_path):
+    """c(r) = c r^q with q > 0 lowers v_seg against the same diffusion: the steady large-species
+    centre of mass sits lower (a smaller Peclet number), and q = 0 is the paper."""
+    scene = dict(closures="paper", size_ratio=2.0, initial="mixed", t_end=1500.0, output_every=500.0,
+                 continuum={"cells": 30})
+    ycom = {}
+    for q in (0.0, 1.0):
+        out = tmp_path / f"q{q}"
+        run_scene(scene_factory(**scene, segregation_form="size_ratio", params={"c": 1.0, "q": q}), out)
+        ycom[q] = np.loadtxt(out / "timeseries.csv", delimiter=",", skiprows=1, usecols=2)[-1]
+    paper = tmp_path / "paper"
+    run_scene(scene_factory(**scene, params={"c": 1.0}), paper)
+    assert ycom[0.0] == pytest.approx(np.loadtxt(paper / "timeseries.csv", delimiter=",", skiprows=1, usecols=2)[-1])
+    assert ycom[1.0] < ycom[0.0] - 0.05
+
+
+def test_a_constant_of_a_form_the_scene_does_not_run_is_refused(scene_factory):
+    with pytest.raises(SceneError, match=r"params\.k.*segregation_form asymmetric"):
+        parameters_for(load_scene(scene_factory(closures="paper", params={"k": 0.5})))
+    with pytest.raises(SceneError, match=r"params\.ell.*surface_bounded.*runs 'size_ratio'"):
+        parameters_for(load_scene(scene_factory(closures="paper", segregation_form="size_ratio", params={"ell": 1})))
+
+
+@pytest.mark.parametrize("name, words", [("fastest", "unknown form 'fastest'"),
+                                         ("paper+asymmetric", "'paper' beside another form"),
+                                         ("size_ratio+size_ratio", "names a form twice")])
+def test_an_unknown_or_malformed_form_is_refused_with_the_allowed_names(scene_factory, name, words):
+    with pytest.raises(SceneError, match=f"segregation_form.*{words}.*allowed: paper | asymmetric"):
+        parameters_for(load_scene(scene_factory(closures="paper", segregation_form=name)))
