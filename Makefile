@@ -5,7 +5,7 @@ CORES ?= 2
 # Rules call `python`, `lmp` and `snakemake` of the virtual environment, as if it were activated.
 export PATH := $(abspath $(VENV))/bin:$(PATH)
 
-.PHONY: run test report docs bench
+.PHONY: run test report docs validation validation-docs bench
 
 $(VENV)/.installed: requirements.txt pyproject.toml
 	python3 -m venv $(VENV)
@@ -20,6 +20,22 @@ run: $(VENV)/.installed
 # the README's default-run numbers and figures (docs/default_run/), from the default run's results
 docs: $(VENV)/.installed
 	$(VENV)/bin/snakemake --cores $(CORES) docs
+
+# The validation campaign from the committed DEM archive (README "Validation campaign"), then
+# its README tables and figures from what it wrote.
+validation: $(VENV)/.installed
+	$(VENV)/bin/snakemake --cores $(CORES) --configfile workflow/config/validation.yaml
+	$(MAKE) validation-docs
+
+VALIDATION_FIGURES := training_r1.5-lnb-f0.50_ycom:r1.5-lnb-f0.50-reduced/figures/ycom \
+	held_back_r1.5-mixed-f0.50_ycom:r1.5-mixed-f0.50-reduced/figures/ycom \
+	held_back_r2-lnb-f0.50_ycom:r2-lnb-f0.50-reduced/figures/ycom \
+	held_back_r2-lnb-f0.50_f_L_profiles:r2-lnb-f0.50-reduced/figures/f_L_profiles \
+	held_back_r3-lnb-f0.50_ycom:r3-lnb-f0.50-reduced/figures/ycom
+
+validation-docs: $(VENV)/.installed
+	$(PY) -m chute_workflow.tables
+	@for pair in $(VALIDATION_FIGURES); do cp results/$${pair#*:}.png docs/validation/$${pair%%:*}.png; done
 
 report: $(VENV)/.installed
 	$(VENV)/bin/snakemake --cores $(CORES) --report results/report/snakemake_report.html

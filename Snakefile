@@ -35,6 +35,7 @@ include: "workflow/rules/sweep.smk"
 rule all:
     input:
         final_outputs(),
+        PACKAGED_OUTPUTS,
         SWEEP_OUTPUTS,
     default_target: True
 

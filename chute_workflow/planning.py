@@ -25,6 +25,7 @@ import yaml
 from chute_core.errors import SceneError
 from chute_core.scene import Scene, load_scene
 from chute_core.yamlfile import load_yaml
+from continuum.segregation_forms import form_named
 
 # What a DEM run depends on: an archived run counts only while these are unchanged.
 DEM_KEYS = ("size_ratio", "f_large", "angle_deg", "layer_height", "initial", "t_end", "output_every", "dem")
@@ -33,6 +34,18 @@ FIGURES = ["f_L_profiles", "v_x_profiles", "ycom", "v_avg", "I_tau_profiles"]
 # One species: no f_L to draw and no second centre of mass, so no such figures.
 SPECIES_FIGURES = ("f_L_profiles", "ycom")
 SINGLE_SPECIES_FIGURES = [name for name in FIGURES if name not in SPECIES_FIGURES]
+
+
+def check_calibration_form(form: str, names) -> None:
+    """A calibration form: a segregation form, fitting c and only that form's own constants."""
+    try:
+        own = form_named(form).parameters
+    except ValueError as err:
+        raise PlanError(f"config 'calibration.forms.{form}': {err}") from None
+    idle = sorted(set(names) - {"c", *own})
+    if idle:
+        raise PlanError(f"config 'calibration.forms.{form}': cannot fit {idle}: they act in another form "
+                        f"(allowed: c{''.join(', ' + n for n in own)})")
 
 
 class PlanError(ValueError):
@@ -223,6 +236,11 @@ class Plan:
             if name not in scenes or not (scenes[name]["dem"] and scenes[name]["continuum"]):
                 raise PlanError(f"config 'calibration.training': {name!r} must be a scene of this run with "
                                 "dem and continuum")
+        for form, names in (self.calibration or {}).get("forms", {}).items():
+            check_calibration_form(form, names)
+        if len((self.calibration or {}).get("forms", {})) > 1 and len(self.training_scenes) < 2:
+            raise PlanError("config 'calibration.forms': choosing between forms needs two or more training "
+                            "scenes (leave-one-out cross-validation within them)")
         if set(self.training_scenes) & set(self.replicas):
             raise PlanError(f"config 'calibration.training': {sorted(set(self.training_scenes) & set(self.replicas))} "
                             "are replicas (config 'replicas'): a replica measures DEM noise and is never fitted on")
@@ -288,6 +306,23 @@ class Plan:
             files["rheology"] = f"{self.results}/validation/rheology_fit.csv"
         return files
 
+    def closure_study_scenes(self) -> list[str]:
+        """The scenes every calibrated form is scored on: mixtures with DEM and the model, but
+        not replicas (another seed of a scene already there)."""
+        return [name for name in self.mixture_dem_scenes
+                if self.scenes[name]["continuum"] and name not in self.replicas]
+
+    def closure_study_inputs(self) -> dict:
+        names = self.closure_study_scenes()
+        return {
+            "forms": f"{self.results}/validation/closure_forms.csv",
+            "calibration": f"{self.results}/validation/calibration.yaml",
+            "scenes": [self.scenes[name]["path"] for name in names],
+            "dem_profiles": [self.dem_file(name, "profiles.csv") for name in names],
+            "dem_timeseries": [self.dem_file(name, "timeseries.csv") for name in names],
+            "dem_runs": [self.dem_file(name, "run.json") for name in names],
+        }
+
     def comparison_inputs(self, scene: str) -> dict:
         """Contract files and run records of every source of a scene, by name."""
         files = {}
@@ -347,6 +382,7 @@ class Plan:
         if self.calibration:
             files["calibration"] = f"{results}/validation/calibration.yaml"
             files["validation_table"] = f"{results}/validation/validation_metrics.csv"
+            files["closure_study"] = f"{results}/validation/closure_study.csv"
         if self.replicas:
             files["dem_noise"] = f"{results}/validation/dem_noise.csv"
         if self.rheology_scenes and self.mixture_dem_scenes:

@@ -33,16 +33,17 @@ def as_binned_dem(profiles: pd.DataFrame, series: pd.DataFrame, base_offset: flo
     return pd.DataFrame(rows), moved
 
 
-def synthetic_training(tmp_path, truth, f_large=0.5, base_offset=0.0):
-    """A training case whose 'DEM' is the model run with the closure constants `truth`."""
-    name = f"synthetic-f{f_large}"
-    scene = dict(name=name, size_ratio=1.5, f_large=f_large, angle_deg=25, layer_height=12, initial="lnb",
-                 t_end=800, output_every=4, continuum={"cells": 30})
+def synthetic_training(tmp_path, truth, f_large=0.5, base_offset=0.0, size_ratio=1.5, form=None, initial="lnb"):
+    """A training case whose 'DEM' is the model run with the closure constants `truth` (in the
+    segregation form `form`, the paper's by default)."""
+    name = f"synthetic-r{size_ratio}-f{f_large}-{initial}"
+    scene = dict(name=name, size_ratio=size_ratio, f_large=f_large, angle_deg=25, layer_height=12,
+                 initial=initial, t_end=800, output_every=4, continuum={"cells": 30})
     scene_path = tmp_path / f"{name}.yaml"
     scene_path.write_text(yaml.safe_dump(scene))
     dem = tmp_path / f"dem-{name}"
     # the truth on the paper set: the set every calibration starts from, whatever is packaged
-    record = run_scene(dict(scene, closures="paper", params=truth), dem)
+    record = run_scene(dict(scene, closures="paper", params=truth, **({"segregation_form": form} if form else {})), dem)
     profiles, series = pd.read_csv(dem / "profiles.csv"), pd.read_csv(dem / "timeseries.csv")
     if base_offset:
         profiles, series = as_binned_dem(profiles, series, base_offset)
@@ -59,19 +60,19 @@ def synthetic_training(tmp_path, truth, f_large=0.5, base_offset=0.0):
 def test_measured_values_are_frozen_not_fitted(tmp_path):
     training = [synthetic_training(tmp_path, {"c": 3.0, "a": 0.1})]
     out = tmp_path / "calibration.yaml"
-    calibrate.main(training, {"a": 0.1}, out, tmp_path / "trace.csv", names=("c",), max_evaluations=30)
+    calibrate.main(training, {"a": 0.1}, out, tmp_path / "trace.csv", forms={"paper": ["c"]}, max_evaluations=30)
     result = yaml.safe_load(out.read_text())
     assert result["params"]["a"] == 0.1 and result["frozen_from_measurement"] == ["a"]
     assert result["params"]["c"] == pytest.approx(3.0, rel=0.03)
     trace = pd.read_csv(tmp_path / "trace.csv")
-    assert "a" not in trace.columns  # a was never a search variable
+    assert "a" in trace.columns and set(trace["a"]) == {0.1}  # frozen in every run, never searched
 
 
 def test_recovers_the_drag_coefficient_above_a_bumpy_base(tmp_path):
     """'DEM' whose base sits 0.5 d above y = 0: the fit must score the model in DEM heights."""
     training = [synthetic_training(tmp_path, {"c": 5.0}, base_offset=0.5)]
     out = tmp_path / "calibration.yaml"
-    calibrate.main(training, {}, out, tmp_path / "trace.csv", names=("c",), max_evaluations=40)
+    calibrate.main(training, {}, out, tmp_path / "trace.csv", forms={"paper": ["c"]}, max_evaluations=40)
     result = yaml.safe_load(out.read_text())
     assert result["params"]["c"] == pytest.approx(5.0, rel=0.05)
     assert result["ycom_change_rms_error"] < 3e-3
@@ -86,3 +87,29 @@ def test_measured_closures_freeze_what_the_dem_measured(tmp_path, caplog):
     assert "b not measured" in caplog.text
     assert calibrate.measured_closures(str(table), ["a"]) == {"a": 0.083}
     assert calibrate.measured_closures(None, ["a", "b"]) == {}
+
+
+def test_cross_validation_finds_the_form_the_dem_was_made_with(tmp_path):
+    """'DEM' at r = 1.5, 2 and 3 made in the size-ratio form (c(r) = c r^q, q = 1): with the
+    paper form beside it, leave-one-out cross-validation within the training scenes chooses
+    the size-ratio form and recovers c and q; the paper form, one c for all r, cannot fit all
+    three, and the table says so."""
+    truth = {"c": 1.5, "q": 1.0}
+    training = [synthetic_training(tmp_path, truth, size_ratio=r, form="size_ratio", initial=initial)
+                for r, initial in ((1.5, "lnb"), (2.0, "mixed"), (3.0, "mixed"))]
+    out, table = tmp_path / "calibration.yaml", tmp_path / "forms.csv"
+    calibrate.main(training, {}, out, tmp_path / "trace.csv", forms={"paper": ["c"], "size_ratio": ["c", "q"]},
+                   max_evaluations=20, out_forms=table)
+    result = yaml.safe_load(out.read_text())
+    assert result["form"] == "size_ratio" and result["fitted"] == ["c", "q"]
+    assert result["params"]["c"] == pytest.approx(1.5, rel=0.05)
+    assert result["params"]["q"] == pytest.approx(1.0, abs=0.05)
+    forms = pd.read_csv(table).set_index("form")
+    assert forms.loc["size_ratio", "cv_score"] < 0.2 * forms.loc["paper", "cv_score"]
+    assert forms.loc["size_ratio", "chosen"] and not forms.loc["paper", "chosen"]
+    # every uncertainty is a finite, non-negative number; the jackknife spread of a clean fit is small
+    for name in ("c", "q"):
+        spread = result["uncertainty"][name]
+        assert spread["std_curvature"] >= 0 and 0 <= spread["std_jackknife"] < 0.1 * max(abs(truth[name]), 1)
+    # the held-out score is never better than the in-sample one
+    assert forms.loc["size_ratio", "cv_score"] >= forms.loc["size_ratio", "train_score"] - 1e-9

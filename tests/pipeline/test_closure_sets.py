@@ -22,7 +22,7 @@ def test_recovers_the_drag_coefficient_without_the_packaged_set(tmp_path, monkey
     case = synthetic_training(tmp_path, {"c": 5.0})
     out, package = tmp_path / "calibration.yaml", tmp_path / "calibrated.yaml"
     measured = {"table": "rheology_fit.csv", "layers": ["mono-theta25"]}
-    calibrate.main([case], {}, out, tmp_path / "trace.csv", names=("c",), max_evaluations=40,
+    calibrate.main([case], {}, out, tmp_path / "trace.csv", forms={"paper": ["c"]}, max_evaluations=40,
                    measured_from=measured, package=(package, "somewhere/calibration.yaml"))
     result = yaml.safe_load(out.read_text())
     assert result["closures"] == "paper"

@@ -93,6 +93,12 @@ def test_replica_pairs_and_their_inputs(tmp_path):
     with pytest.raises(PlanError, match="never fitted on"):
         Plan(config(scenes=[str(scenes / "*.yaml")], replicas={"ci-r1.5-lnb-seed2": "ci-r1.5-lnb"},
                     calibration={"training": ["ci-r1.5-lnb-seed2"]}), tmp_path, cwd=tmp_path, say=quiet)
+    # a calibrating run scores every calibrated form on each mixture with DEM, replicas left out
+    calibrating = Plan(config(scenes=[str(scenes / "*.yaml")], replicas={"ci-r1.5-lnb-seed2": "ci-r1.5-lnb"},
+                              calibration={"training": ["ci-r1.5-lnb"]}), tmp_path, cwd=tmp_path, say=quiet)
+    assert calibrating.closure_study_scenes() == ["ci-r1.5-lnb"]
+    assert calibrating.closure_study_inputs()["dem_runs"] == ["results/ci-r1.5-lnb/dem/run.json"]
+    assert "results/validation/closure_study.csv" in calibrating.final_outputs()
 
 
 def test_the_dem_definition_is_what_an_archive_is_keyed_on():

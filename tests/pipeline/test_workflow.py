@@ -51,7 +51,7 @@ def test_every_scene_set_plans(config, tmp_path):
                 and yaml.safe_load((archive / s["name"] / "scene.yaml").read_text()) == {k: s.get(k) for k in DEM_KEYS}}
     if settings.get("dem_archive_only"):  # DEM scenes without an archived run are left out
         scenes = [s for s in scenes if "dem" not in s or s["name"] in archived]
-    assert jobs.get("figures", 0) + jobs.get("figures_single_species", 0) == jobs["compare"] == len(scenes)
+    assert jobs.get("figures", 0) + jobs.get("figures_single_species", 0) == jobs.get("compare", 0) == len(scenes)
     assert jobs.get("dem_run", 0) == sum("dem" in s and s["name"] not in archived for s in scenes)
     assert jobs["html_report"] == 1
 
@@ -138,7 +138,7 @@ def test_invalid_replica_stops_before_any_job(tmp_path, replicas, changes, extra
 
 # The jobs worth a cluster job (hours of DEM, minutes of model or fitting); every other rule
 # takes seconds and must be a local rule, or a cluster run queues each figure as a SLURM job.
-HEAVY_RULES = {"dem_run", "continuum_run", "calibrate", "sweep"}
+HEAVY_RULES = {"dem_run", "continuum_run", "calibrate", "closure_study", "sweep"}
 
 
 def test_every_light_rule_is_a_local_rule():

@@ -19,8 +19,17 @@ one_way: true
 figure_times: 5
 dem: {threads: 1, mpi: 1, mem_mb: 2000, runtime_min: 120}
 calibration:
-  training: [r1.5-lnb-f0.50-reduced]  # one training scene: every other mixture is held back
-  fit: [c]
+  # Training spans r: the r = 1.5 transient fixes the rate, the steady states at r = 2 and 3
+  # the ratio of segregation to diffusion. Every other mixture is held back; the form is chosen
+  # by leave-one-out cross-validation within these three (calibrate.py), never on held-back scenes.
+  training: [r1.5-lnb-f0.50-reduced, steady-r2-mixed-f0.50-h14, steady-r3-mixed-f0.50-h16]
+  forms:
+    paper: [c]
+    asymmetric: [c, k]
+    size_ratio: [c, q]
+    packing_drag: [c, n_phi]
+    surface_bounded: [c, ell]
+    asymmetric+size_ratio: [c, k, q]
   measured_a: true
   measured_b: true
-  max_evaluations: 60
+  max_evaluations: 40

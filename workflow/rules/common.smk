@@ -45,6 +45,7 @@ unmeasured_pairs = PLAN.unmeasured_pairs
 validation_outputs = PLAN.validation_outputs
 final_outputs = PLAN.final_outputs
 figures_of = PLAN.figures_of
+closure_study_scenes = PLAN.closure_study_scenes
 SINGLE_SPECIES_SCENES = [name for name, s in SCENES.items() if s["monodisperse"]]
 
 
@@ -84,6 +85,10 @@ def continuum_scene_inputs(wildcards):
 
 def calibration_inputs(wildcards):
     return PLAN.calibration_inputs()
+
+
+def closure_study_inputs(wildcards):
+    return PLAN.closure_study_inputs()
 
 
 def seed_pair_inputs(wildcards):

@@ -31,7 +31,8 @@ rule rheology_fit:
 # packaged copy of the repository's own calibration: the calibration writes it only when its
 # results folder is this repository's results/, so a scratch run never changes the defaults.
 CLOSURE_SET = os.path.relpath(REPO / "continuum/closure_sets/calibrated.yaml")
-WRITES_CLOSURE_SET = Path(RESULTS).resolve() == (REPO / "results").resolve()
+WRITES_CLOSURE_SET = bool(CALIBRATION) and Path(RESULTS).resolve() == (REPO / "results").resolve()
+PACKAGED_OUTPUTS = [CLOSURE_SET] if WRITES_CLOSURE_SET else []
 
 
 rule calibrate:
@@ -40,11 +41,11 @@ rule calibrate:
     output:
         calibration=f"{RESULTS}/validation/calibration.yaml",
         trace=f"{RESULTS}/validation/calibration_trace.csv",
-        **({"closure_set": CLOSURE_SET} if WRITES_CLOSURE_SET else {}),
+        forms=f"{RESULTS}/validation/closure_forms.csv",
     params:
         rheology_layers=RHEOLOGY_SCENES,
         training=TRAINING_SCENES,
-        fit=lambda wildcards: CALIBRATION.get("fit", ["c"]),
+        forms=lambda wildcards: CALIBRATION.get("forms", {"paper": ["c"]}),
         measured=lambda wildcards: frozen_closure_names(),
         max_evaluations=lambda wildcards: CALIBRATION.get("max_evaluations", 60),
     log:
@@ -59,6 +60,56 @@ rule calibrate:
         "../../envs/continuum.yaml"
     script:
         "../scripts/calibrate.py"
+
+
+if WRITES_CLOSURE_SET:
+
+    localrules:
+        package_closure_set,
+
+    # Its own rule, not an output of calibrate: Snakemake deletes a job's outputs when it
+    # starts, and an interrupted calibration would leave the package missing, which every
+    # scene with the default closures needs for the workflow to load at all.
+    rule package_closure_set:
+        input:
+            rules.calibrate.output.calibration,
+        output:
+            CLOSURE_SET,
+        log:
+            f"{RESULTS}/validation/logs/package_closure_set.log",
+        run:
+            from chute_core.contract import write_text_atomically
+            from chute_workflow.closure_set import closure_set_text
+
+            write_text_atomically(output[0], closure_set_text(Path(input[0]).read_text(), input[0]))
+
+
+rule closure_study:
+    """What each closure buys: every form the calibration fitted, on every mixture with DEM."""
+    input:
+        unpack(closure_study_inputs),
+    output:
+        table=report(
+            f"{RESULTS}/validation/closure_study.csv",
+            caption="../report/closure_study.rst",
+            category="Validation",
+        ),
+    params:
+        scenes=closure_study_scenes(),
+        roles=lambda wildcards: {name: scene_role(name) for name in closure_study_scenes()},
+        size_ratios=lambda wildcards: {name: SCENES[name]["size_ratio"] for name in closure_study_scenes()},
+    log:
+        f"{RESULTS}/validation/logs/closure_study.log",
+    benchmark:
+        f"{RESULTS}/validation/benchmarks/closure_study.tsv"
+    threads: 2
+    resources:
+        mem_mb=3000,
+        runtime=60,
+    conda:
+        "../../envs/continuum.yaml"
+    script:
+        "../scripts/closure_study.py"
 
 
 rule validation_table:

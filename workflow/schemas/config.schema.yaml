@@ -22,21 +22,28 @@ properties:
     items: {type: string}
     default: []
   calibration:
-    description: fit the drag c and the constant k on training scenes, freeze them for all others
+    description: fit closure constants of one or more segregation forms on training scenes, choose a form by cross-validation within them, freeze the result for all others
     type: object
     properties:
       training:
-        description: names of the training scenes (one or two; each with dem and continuum)
+        description: names of the training scenes (each with dem and continuum); every other mixture is held back
         type: array
         items: {type: string}
         minItems: 1
-      fit:
-        description: closure constants to fit (c alone by default; c and k are nearly degenerate on LNB scenes)
-        type: array
-        items: {type: string, enum: [c, k]}
-        minItems: 1
-        uniqueItems: true
-        default: [c]
+      forms:
+        description: >
+          candidate segregation forms (continuum/segregation_forms), each with the closure
+          constants it fits (c and the form's own); with two or more training scenes the form
+          with the lowest leave-one-out cross-validation score within them is chosen
+        type: object
+        propertyNames: {pattern: "^(paper|asymmetric|size_ratio|packing_drag|surface_bounded)(\\+(asymmetric|size_ratio|packing_drag|surface_bounded))*$"}
+        additionalProperties:
+          type: array
+          items: {type: string, enum: [c, k, q, n_phi, ell]}
+          minItems: 1
+          uniqueItems: true
+        minProperties: 1
+        default: {paper: [c]}
       measured_a: {type: boolean, default: true, description: "freeze a at its DEM-measured value (needs rheology)"}
       measured_b: {type: boolean, default: true, description: "freeze b at its DEM-measured value (needs rheology layers with dem.diffusion_from)"}
       max_evaluations: {type: integer, minimum: 4, default: 60}

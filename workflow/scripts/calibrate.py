@@ -27,6 +27,7 @@ import json
 import logging
 import math
 import os
+import shutil
 import subprocess
 import tempfile
 from pathlib import Path
@@ -34,11 +35,13 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import yaml
-from scipy.optimize import minimize
+from scipy.optimize import least_squares
 
+from chute_workflow.closure_set import closure_set_text
 from chute_workflow.comparison import layer_height, series_on_dem_times
 from chute_workflow.model_scene import prepare
 from continuum import run_scene
+from continuum.segregation_forms import form_named
 
 
 def measured_closures(rheology_csv, names):
@@ -95,29 +98,14 @@ def write_atomically(path, text: str) -> None:
     os.replace(tmp, path)
 
 
-def closure_set_text(calibration_text: str, source: str) -> str:
-    """The packaged closure set `calibrated` made from a calibration file: the same mapping,
-    with the file it was copied from."""
-    data = yaml.safe_load(calibration_text)
-    return (f"# The closure set 'calibrated' (continuum/parameters.py), the default of every model run.\n"
-            f"# Written by workflow/scripts/calibrate.py from {source};\n"
-            f"# do not edit: the validation campaign (workflow/config/validation.yaml) rewrites both.\n"
-            + yaml.safe_dump({"calibration": source, **data}, sort_keys=False))
-
-
-def ycom_objective(params, cases, workdir):
-    total = 0.0
-    for case in cases:
-        raw = dict(case["raw"], params={**case["raw"].get("params", {}), **params})
-        scene_path = Path(workdir) / case["name"] / "scene.yaml"
-        scene_path.write_text(yaml.safe_dump(raw, sort_keys=False))
-        out = scene_path.parent / "run"
-        record = run_scene(scene_path, out, warn=logging.warning)
-        if record["status"] == "failed":
-            return math.inf
-        total += ycom_change_error(pd.read_csv(out / "timeseries.csv"), case["dem_series"],
-                                   layer_height(case["dem_profiles"]))
-    return total
+def change_residuals(model_series, dem_series, height):
+    """Per species and DEM output time, the error of the model's ycom *change* since the first
+    DEM window, over h, weighted 1 / sqrt(times): the sum of squares is ycom_change_error."""
+    parts = []
+    for species in ("ycom_L", "ycom_S"):
+        m, d = series_on_dem_times(model_series, dem_series, species)
+        parts.append(((m - m[0]) - (d - d[0])) / height / math.sqrt(len(d)))
+    return np.concatenate(parts)
 
 
 def ycom_change_error(model_series, dem_series, height):
@@ -125,69 +113,189 @@ def ycom_change_error(model_series, dem_series, height):
     window, over h^2. c sets the segregation rate; the geometry at the start (base offset,
     the fitted initial profile) is not c's to fix, and a constant ycom offset of a few
     hundredths of a diameter biased c by 15 % in a test when absolute ycom was fitted."""
-    total = 0.0
-    for species in ("ycom_L", "ycom_S"):
-        m, d = series_on_dem_times(model_series, dem_series, species)
-        total += float(np.mean(((m - m[0]) - (d - d[0])) ** 2)) / height**2
-    return total
+    return float(np.sum(change_residuals(model_series, dem_series, height) ** 2))
+
+
+# Where each fitted constant is searched, in search coordinates (c as ln c: positive and
+# scale-free), from where, and its bounds: the forms' own ranges (chute_core/fields.py).
+SEARCH = {
+    "c": (math.log(3.0), (math.log(0.05), math.log(100.0))),
+    "k": (0.0, (-0.99, 20.0)),  # k > -1 keeps 1 + k f_L > 0
+    "q": (0.0, (-3.0, 3.0)),
+    "ell": (0.5, (0.0, 20.0)),
+    "n_phi": (1.0, (0.0, 20.0)),
+}
+BASE_CLOSURES = "paper"  # what is neither fitted nor frozen: never an earlier calibration
+FAILED_RESIDUAL = 1.0  # a failed model run scores as a ycom change error of a whole layer height
 
 
 def to_params(x, names):
-    """Search vector -> parameters: c is searched in ln c (positive, scale-free), k as is."""
+    """Search vector -> parameters."""
     return {name: float(math.exp(v)) if name == "c" else float(v) for name, v in zip(names, x)}
 
 
-START = {"c": math.log(3.0), "k": 0.0}
-BASE_CLOSURES = "paper"  # what is neither fitted nor frozen: never an earlier calibration
+class Evaluator:
+    """The model on one training case for given constants, exactly as the pipeline runs it;
+    each (case, form, constants) is run once and its residuals kept."""
+
+    def __init__(self, cases, workdir, trace):
+        self.cases, self.workdir, self.trace, self.cache = {c["name"]: c for c in cases}, Path(workdir), trace, {}
+
+    def residuals(self, name, form, params, fold):
+        key = (name, form, tuple(sorted((k, round(v, 12)) for k, v in params.items())))
+        if key not in self.cache:
+            case = self.cases[name]
+            raw = dict(case["raw"], segregation_form=form, params={**case["raw"].get("params", {}), **params})
+            folder = self.workdir / f"{name}-{len(self.cache)}"
+            folder.mkdir(parents=True)
+            (folder / "scene.yaml").write_text(yaml.safe_dump(raw, sort_keys=False))
+            record = run_scene(folder / "scene.yaml", folder / "run", warn=logging.warning)
+            if record["status"] == "failed":
+                logging.warning("%s, form %s, %s: model run failed: %s", name, form, params, record.get("message"))
+                values = np.full(case["residual_count"], FAILED_RESIDUAL)
+            else:
+                values = change_residuals(pd.read_csv(folder / "run" / "timeseries.csv"), case["dem_series"],
+                                          layer_height(case["dem_profiles"]))
+            shutil.rmtree(folder)
+            self.cache[key] = values
+            self.trace.append(dict(form=form, fold=fold, scene=name, **params, objective=float(np.sum(values ** 2))))
+            logging.info("run %d: %s, form %s (%s), %s: objective %.4g", len(self.trace), name, form, fold,
+                         params, self.trace[-1]["objective"])
+        return self.cache[key]
 
 
-def main(training, fixed, out_yaml, out_trace, names=("c",), max_evaluations=60, measured_from=None,
-         package=None):
-    """Fit `names` on the training cases with `fixed` frozen; write calibration.yaml (and, where
-    `package` is (path, source), the packaged closure set) and the trace of every evaluation."""
+def fit(evaluator, form, names, fixed, scenes, x0, max_evaluations, fold):
+    """Least squares of the ycom change residuals of `scenes` over the constants `names`."""
+    lower, upper = zip(*(SEARCH[n][1] for n in names))
+
+    def residuals(x):
+        params = {**fixed, **to_params(x, names)}
+        return np.concatenate([evaluator.residuals(s, form, params, fold) for s in scenes])
+
+    # a relative step of 1 %: the model's own tolerances (rtol 1e-6) make finer steps noise
+    return least_squares(residuals, np.clip(x0, lower, upper), bounds=(lower, upper), method="trf",
+                         diff_step=1e-2, xtol=1e-3, ftol=1e-4, max_nfev=max_evaluations)
+
+
+def scene_score(evaluator, form, params, name):
+    """RMS over both species of one scene's ycom change error (/ h)."""
+    return math.sqrt(float(np.sum(evaluator.residuals(name, form, params, "score") ** 2)) / 2.0)
+
+
+def study_form(evaluator, form, names, fixed, training, max_evaluations):
+    """Fit one form on all training scenes, then once per training scene left out (started
+    from the full fit): its constants, their uncertainty and its cross-validation score."""
+    x0 = np.array([SEARCH[n][0] for n in names])
+    full = fit(evaluator, form, names, fixed, training, x0, max_evaluations, "all")
+    best = to_params(full.x, names)
+    row = {"form": form, "fitted": " ".join(names), "evaluations": int(full.nfev), "converged": bool(full.success),
+           **{n: best[n] for n in names}}
+    # curvature of the objective: cov = s^2 (J^T J)^-1 in search coordinates, s^2 = SSR / (m - p);
+    # the residuals are correlated in time, so this is a lower bound; the jackknife below is not
+    m, p = full.fun.size, len(names)
+    jtj = full.jac.T @ full.jac
+    cov = np.linalg.pinv(jtj) * float(np.sum(full.fun ** 2)) / max(m - p, 1)
+    for i, n in enumerate(names):
+        row[f"{n}_std_curvature"] = float(math.sqrt(max(cov[i, i], 0.0)) * (best[n] if n == "c" else 1.0))
+    params = {**fixed, **best}
+    for name in training:
+        row[f"train_{name}"] = scene_score(evaluator, form, params, name)
+    held_out, folds = [], []
+    for name in training if len(training) > 1 else []:
+        others = [s for s in training if s != name]
+        fold = fit(evaluator, form, names, fixed, others, full.x, max_evaluations, f"without {name}")
+        fold_params = {**fixed, **to_params(fold.x, names)}
+        folds.append(to_params(fold.x, names))
+        held_out.append(scene_score(evaluator, form, fold_params, name))
+        row[f"cv_{name}"] = held_out[-1]
+    row["train_score"] = math.sqrt(float(np.mean([row[f"train_{n}"] ** 2 for n in training])))
+    row["cv_score"] = math.sqrt(float(np.mean(np.square(held_out)))) if held_out else math.nan
+    for n in names:  # jackknife over the leave-one-out fits
+        values = np.array([f[n] for f in folds])
+        row[f"{n}_std_jackknife"] = (float(math.sqrt((len(values) - 1) / len(values) * np.sum((values - values.mean()) ** 2)))
+                                     if len(values) > 1 else math.nan)
+    return row
+
+
+def choose(rows):
+    """The form with the lowest cross-validation score (fewest constants on a tie); with one
+    training scene there is no cross-validation and only a single form may be asked for."""
+    scored = [r for r in rows if math.isfinite(r["cv_score"])]
+    if not scored:
+        if len(rows) > 1:
+            raise ValueError("choosing between segregation forms needs at least two training scenes "
+                             "(leave-one-out cross-validation); config calibration.forms names "
+                             f"{len(rows)} forms")
+        return rows[0]
+    return min(scored, key=lambda r: (round(r["cv_score"], 6), len(r["fitted"].split())))
+
+
+def main(training, fixed, out_yaml, out_trace, forms=None, max_evaluations=60, measured_from=None,
+         package=None, out_forms=None):
+    """Fit each form of `forms` ({form: constants to fit}) on the training cases with `fixed`
+    frozen, choose one by leave-one-out cross-validation within the training cases, write
+    calibration.yaml (and, where `package` is (path, source), the packaged closure set), the
+    per-form table `out_forms` and the trace of every model run."""
+    forms = dict(forms or {"paper": ["c"]})
+    for form, names in forms.items():
+        form_named(form)  # raises for an unknown form
+        unknown = sorted(set(names) - set(SEARCH))
+        idle = sorted(set(names) - {"c"} - set(form_named(form).parameters))
+        if unknown or idle:
+            raise ValueError(f"config calibration.forms.{form}: cannot fit {unknown + idle} (allowed: c and the "
+                             f"form's own {list(form_named(form).parameters)})")
     trace = []
+    names_of_training = [case["name"] for case in training]
     with tempfile.TemporaryDirectory() as workdir:
         cases = []
         for case in training:
-            folder = Path(workdir) / case["name"]
-            folder.mkdir()
+            folder = Path(workdir) / "prepared" / case["name"]
+            folder.mkdir(parents=True)
             raw, _ = prepare(case["scene"], folder / "initial_fit.csv", case["dem_profiles"], case["dem_run"],
                              closures=BASE_CLOSURES, params=fixed)
-            if raw["closures"] != BASE_CLOSURES:
-                raise ValueError(f"training scene {case['name']!r} names closures: {raw['closures']!r}; the "
-                                 f"calibration starts from {BASE_CLOSURES!r} (remove the key from the scene)")
+            if raw["closures"] != BASE_CLOSURES or "segregation_form" in raw:
+                raise ValueError(f"training scene {case['name']!r} names its own closures or segregation_form: "
+                                 f"{raw['closures']!r}, {raw.get('segregation_form')!r}; the calibration starts from "
+                                 f"{BASE_CLOSURES!r} in each form it fits (remove the keys from the scene)")
+            raw["initial"] = ({"profile_csv": str(folder / raw["initial"]["profile_csv"])}
+                              if "profile_csv" in raw["initial"] else raw["initial"])
+            dem_series = pd.read_csv(case["dem_timeseries"])
             cases.append(dict(name=case["name"], raw=raw, dem_profiles=pd.read_csv(case["dem_profiles"]),
-                              dem_series=pd.read_csv(case["dem_timeseries"])))
-
-        def objective(x):
-            params = to_params(x, names)
-            if params.get("k", 0.0) <= -0.95:
-                return math.inf
-            value = ycom_objective(params, cases, workdir)
-            trace.append(dict(params, objective=value))
-            logging.info("%s: objective %.4g", params, value)
-            return value
-
-        result = minimize(objective, np.array([START[n] for n in names]), method="Nelder-Mead",
-                          options={"maxfev": max_evaluations, "xatol": 1e-3, "fatol": 1e-8})
-    best = to_params(result.x, names)
-    rms = math.sqrt(result.fun / (2 * len(training)))
+                              dem_series=dem_series, residual_count=2 * len(dem_series)))
+        evaluator = Evaluator(cases, Path(workdir) / "runs", trace)
+        rows = [study_form(evaluator, form, list(names), fixed, names_of_training, max_evaluations)
+                for form, names in forms.items()]
+    chosen = choose(rows)
+    for row in rows:
+        row["chosen"] = row is chosen
+        logging.info("form %s: %s", row["form"], row)
+    names = chosen["fitted"].split()
+    best = {n: float(chosen[n]) for n in names}
     text = yaml.safe_dump({
         "params": {**fixed, **best},
         "closures": BASE_CLOSURES,
-        "training": [case["name"] for case in training],
-        "fitted": list(names), "frozen_from_measurement": sorted(fixed),
+        "form": chosen["form"],
+        "training": names_of_training,
+        "fitted": names, "frozen_from_measurement": sorted(fixed),
         "objective": "sum over training scenes and species of the mean squared ycom change error / h^2",
-        "ycom_change_rms_error": rms, "evaluations": int(result.nfev), "converged": bool(result.success),
+        "ycom_change_rms_error": float(chosen["train_score"]),
+        "evaluations": int(chosen["evaluations"]), "converged": bool(chosen["converged"]),
+        "uncertainty": {n: {"std_curvature": float(chosen[f"{n}_std_curvature"]),
+                            "std_jackknife": float(chosen[f"{n}_std_jackknife"])} for n in names},
+        "selection": {"rule": "lowest leave-one-out cross-validation score within the training scenes "
+                              "(RMS of the left-out scene's ycom change error / h); held-back scenes never enter",
+                      "cv_score": {r["form"]: float(r["cv_score"]) for r in rows}},
         "provenance": {"training_dem": {case["name"]: dem_provenance(case) for case in training},
                        "measured": measured_from or {},
                        "date": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ"),
                        "commit": code_commit()},
     }, sort_keys=False)
     write_atomically(out_yaml, text)
+    if out_forms:
+        write_atomically(out_forms, pd.DataFrame(rows).to_csv(index=False, float_format="%.6g"))
     if package:
         write_atomically(package[0], closure_set_text(text, package[1]))
-    pd.DataFrame(trace).to_csv(out_trace, index=False, float_format="%.6g")
+    write_atomically(out_trace, pd.DataFrame(trace).to_csv(index=False, float_format="%.6g"))
 
 
 if __name__ == "__main__":
@@ -198,8 +306,7 @@ if __name__ == "__main__":
                      dem_timeseries=inputs.dem_timeseries[i], dem_run=inputs.dem_runs[i])
                 for i, name in enumerate(names)]
     fixed = measured_closures(inputs.get("rheology"), snakemake.params.measured)
-    package = snakemake.output.get("closure_set")
-    main(training, fixed, snakemake.output.calibration, snakemake.output.trace, snakemake.params.fit,
+    main(training, fixed, snakemake.output.calibration, snakemake.output.trace, snakemake.params.forms,
          snakemake.params.max_evaluations,
          measurement_provenance(inputs.get("rheology"), fixed, snakemake.params.rheology_layers),
-         (package, snakemake.output.calibration) if package else None)
+         None, snakemake.output.forms)

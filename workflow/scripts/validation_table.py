@@ -1,13 +1,14 @@
 """The validation table (results/validation/validation_metrics.csv, README "Validation campaign"): one row per scene with
 its role, the model's errors against DEM, the DEM noise beside them, and both costs.
 
-Roles: `training` (the closures c, k were fitted on it), `replica` (another DEM seed of a
+Roles: `training` (the constants of the chosen segregation form were fitted on it), `replica` (another DEM seed of a
 reference scene: it measures the DEM noise; never fitted on, never counted towards the
 goal), `held_back` (a mixture scene never used in any fit: the honest test), `check`
 (monodisperse: no segregation to predict).
 ycom_error is the larger of the two species' ycom errors (RMS over t / layer height), so
-neither species can hide behind the other; the goal for held-back scenes with r <= 2 is
-ycom_error <= 0.03 (issue 5); larger r is reported as is.
+neither species can hide behind the other; the goal for held-back scenes is ycom_error <=
+0.03 at r <= 2 and <= 0.05 at r = 2.5 and 3 (issues 5 and 9); r beyond the paper's 3 is
+reported as is.
 *_dem_noise is one run's window-to-window scatter (a lower bound); *_seed_noise is the
 seed-to-seed noise of one run (dem_noise.csv: RMS difference of two seeds / sqrt(2)) of the
 pair named in seed_noise_from: the scene's own pair where it has one, else the first pair
@@ -22,7 +23,14 @@ import logging
 import numpy as np
 import pandas as pd
 
-GOAL_YCOM = 0.03
+# (largest r it holds for, ycom_error at most): the paper's range, r = 1.25 .. 3
+GOALS_YCOM = ((2.0, 0.03), (3.0, 0.05))
+
+
+def goal_of(size_ratio: float) -> float | None:
+    """The held-back ycom goal at this size ratio; None beyond the paper's range."""
+    return next((goal for largest, goal in GOALS_YCOM if size_ratio <= largest), None)
+
 SEED_NOISE_COLUMNS = {"ycom_seed_noise": ("ycom_L", "ycom_S"), "f_L_seed_noise": ("f_L_profile",),
                       "v_x_seed_noise": ("v_x_profile",)}
 
@@ -65,6 +73,7 @@ def validation_table(metrics: pd.DataFrame, roles: dict, size_ratios: dict, nois
         ycom = worse_species(value("continuum", "ycom_L"), value("continuum", "ycom_S"))
         role = roles[scene]
         seed = seed_noise_columns(scene, role, noise)
+        goal = goal_of(size_ratios[scene]) if role == "held_back" else None
         rows.append(dict(
             scene=scene, role=role, size_ratio=size_ratios[scene],
             ycom_error=ycom, ycom_L_error=value("continuum", "ycom_L"), ycom_S_error=value("continuum", "ycom_S"),
@@ -78,8 +87,8 @@ def validation_table(metrics: pd.DataFrame, roles: dict, size_ratios: dict, nois
             v_x_seed_noise=seed["v_x_seed_noise"], seed_noise_from=seed["seed_noise_from"],
             oneway_ycom_error=worse_species(value("continuum_oneway", "ycom_L"), value("continuum_oneway", "ycom_S")),
             oneway_f_L_profile_error=value("continuum_oneway", "f_L_profile"),
-            goal=("ycom_error <= 0.03" if role == "held_back" and size_ratios[scene] <= 2 else ""),
-            goal_met=(bool(ycom <= GOAL_YCOM) if role == "held_back" and size_ratios[scene] <= 2 else None),
+            goal=(f"ycom_error <= {goal:g}" if goal is not None else ""),
+            goal_met=(bool(ycom <= goal) if goal is not None else None),
             dem_wall_s=two_way["dem_wall_s"], dem_cpu_s=two_way["dem_cpu_s"], dem_atoms=two_way["dem_atoms"],
             dem_box=two_way["dem_box"], t_end=two_way.get("dem_t_end", np.nan),
             steady=two_way.get("dem_steady", np.nan), continuum_wall_s=two_way["continuum_wall_s"],

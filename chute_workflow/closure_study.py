@@ -1,0 +1,87 @@
+"""What each closure buys: every segregation form the calibration fitted, run on every mixture
+scene with DEM, scored as the report scores the model (workflow rule closure_study).
+
+Input: the calibration's per-form table (closure_forms.csv: each form's fitted constants, its
+training and cross-validation scores) and the frozen constants of calibration.yaml. Output,
+one row per (form, scene): role (training | held_back), r, the ycom error of the worse species
+(RMS over DEM times / h, in DEM heights, as in the validation table), the f_L profile error and,
+where the DEM reached its steady state (chute_core.steady), the steady ycom error: the
+difference of the final-window means of model and DEM ycom / h, worse species.
+
+This table reports; it chooses nothing. The form the project runs was chosen by the
+calibration, by cross-validation within the training scenes, before this table existed.
+"""
+import math
+import tempfile
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+
+import pandas as pd
+import yaml
+
+from chute_core.steady import final_window, steady_state
+from chute_workflow.comparison import layer_height, scene_errors
+from chute_workflow.model_scene import prepare
+from continuum import run_scene
+
+BASE_CLOSURES = "paper"  # as the calibration: forms and constants on the paper set
+
+
+def form_constants(forms: pd.DataFrame, fixed: dict) -> dict:
+    """{form: the constants it runs with}: its fitted ones on top of the frozen ones."""
+    constants = {}
+    for _, row in forms.iterrows():
+        constants[row["form"]] = {**fixed, **{n: float(row[n]) for n in str(row["fitted"]).split()}}
+    return constants
+
+
+def final_mean(series: pd.DataFrame, column: str) -> float:
+    window = final_window(float(series["t"].max()))
+    return float(series.loc[series["t"] > series["t"].max() - window, column].mean())
+
+
+def score(job) -> dict:
+    """One (form, scene): prepare the model scene from DEM as the pipeline does, run, score."""
+    form, constants, case = job
+    dem_profiles, dem_series = pd.read_csv(case["dem_profiles"]), pd.read_csv(case["dem_timeseries"])
+    height = layer_height(dem_profiles)
+    with tempfile.TemporaryDirectory() as workdir:
+        folder = Path(workdir)
+        raw, alignment = prepare(case["scene"], folder / "initial_fit.csv", case["dem_profiles"], case["dem_run"],
+                                 closures=BASE_CLOSURES, params=constants, segregation_form=form)
+        (folder / "scene.yaml").write_text(yaml.safe_dump(raw, sort_keys=False))
+        record = run_scene(folder / "scene.yaml", folder / "run")
+        row = dict(form=form, scene=case["name"], role=case["role"], size_ratio=case["size_ratio"],
+                   status=record["status"])
+        if record["status"] == "failed":
+            return {**row, "ycom_error": math.nan, "f_L_profile_error": math.nan, "steady_ycom_error": math.nan}
+        model_profiles = pd.read_csv(folder / "run/profiles.csv")
+        model_series = pd.read_csv(folder / "run/timeseries.csv")
+    errors = scene_errors(model_profiles, model_series, dem_profiles, dem_series, alignment["base_offset"])
+    row.update(ycom_error=max(errors["ycom_L"][0], errors["ycom_S"][0]), ycom_L_error=errors["ycom_L"][0],
+               ycom_S_error=errors["ycom_S"][0], f_L_profile_error=errors["f_L_profile"][0])
+    steady = steady_state(dem_series["t"], dem_series["ycom_L"], dem_series["ycom_S"], height)["steady"]
+    if steady and model_series["t"].max() >= dem_series["t"].max() - 1e-6:
+        row["steady_ycom_error"] = max(
+            abs(final_mean(model_series, c) + alignment["base_offset"] - final_mean(dem_series, c)) / height
+            for c in ("ycom_L", "ycom_S"))
+    else:
+        row["steady_ycom_error"] = math.nan
+    return row
+
+
+def main(forms_csv, calibration_yaml, cases, out_csv, processes=1):
+    forms = pd.read_csv(forms_csv)
+    calibration = yaml.safe_load(Path(calibration_yaml).read_text())
+    fixed = {n: calibration["params"][n] for n in calibration.get("frozen_from_measurement", [])}
+    jobs = [(form, constants, case) for form, constants in form_constants(forms, fixed).items() for case in cases]
+    with ProcessPoolExecutor(max_workers=max(1, processes)) as pool:
+        rows = list(pool.map(score, jobs))
+    table = pd.DataFrame(rows)
+    chosen = dict(zip(forms["form"], forms["chosen"].astype(bool)))
+    table.insert(1, "chosen", table["form"].map(chosen))
+    cv = dict(zip(forms["form"], forms["cv_score"]))
+    table.insert(2, "cv_score", table["form"].map(cv))
+    tmp = Path(out_csv).with_name(f".{Path(out_csv).name}.tmp")
+    table.to_csv(tmp, index=False, float_format="%.6g")
+    tmp.replace(out_csv)
