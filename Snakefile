@@ -30,12 +30,14 @@ include: "workflow/rules/compare.smk"
 include: "workflow/rules/report.smk"
 include: "workflow/rules/validation.smk"
 include: "workflow/rules/sweep.smk"
+include: "workflow/rules/box_size.smk"
 
 
 rule all:
     input:
         final_outputs(),
         PACKAGED_OUTPUTS,
+        BOX_SIZE_OUTPUTS,
         SWEEP_OUTPUTS,
     default_target: True
 

@@ -5,9 +5,21 @@
 #       --configfile workflow/config/dem_box_size.yaml --config dem_archive_only=False
 scenes:
   - workflow/scenes/validation/box/*.yaml
-replicas:  # the seed-to-seed noise at the small boxes
+  - workflow/scenes/paper/reduced/r1.5-lnb-f0.50-reduced.yaml
+  - workflow/scenes/validation/replica/r1.5-lnb-f0.50-reduced-seed2.yaml
+replicas:  # the seed-to-seed noise at the 6, 8 and 10 d boxes
   box-r1.5-lnb-f0.50-b06-seed2: box-r1.5-lnb-f0.50-b06
   box-r1.5-lnb-f0.50-b08-seed2: box-r1.5-lnb-f0.50-b08
+  r1.5-lnb-f0.50-reduced-seed2: r1.5-lnb-f0.50-reduced
+box_study:  # rule dem_box_size: results/validation/dem_box_size.csv and .png, from the archive
+  boxes:
+    box-r1.5-lnb-f0.50-b06: 6
+    box-r1.5-lnb-f0.50-b08: 8
+    r1.5-lnb-f0.50-reduced: 10
+    box-r1.5-lnb-f0.50-b14: 14
+    box-r1.5-lnb-f0.50-b20: 20
+  reference: box-r1.5-lnb-f0.50-b20
+  t_max: 500
 results: results
 dem_archive: results/validation/dem
 dem_archive_only: true

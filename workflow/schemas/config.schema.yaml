@@ -49,6 +49,21 @@ properties:
       max_evaluations: {type: integer, minimum: 4, default: 60}
     required: [training]
     additionalProperties: false
+  box_study:
+    description: >
+      DEM box-size study (rule dem_box_size): one scene's DEM at several box sizes, each
+      compared with the largest up to t_max, beside its seed noise (results/validation/dem_box_size.csv)
+    type: object
+    properties:
+      boxes:
+        description: scene name -> its box side in d (each a DEM scene of this run; seed pairs from `replicas`)
+        type: object
+        additionalProperties: {type: number, exclusiveMinimum: 0}
+        minProperties: 2
+      reference: {type: string, description: "the scene every other is compared with (the largest box)"}
+      t_max: {type: number, exclusiveMinimum: 0, description: "the common time all runs are read to"}
+    required: [boxes, reference, t_max]
+    additionalProperties: false
   replicas:
     description: >
       DEM replicas: scene name -> the scene it repeats with another DEM seed (both among

@@ -1,0 +1,130 @@
+"""DEM error against run time: what a smaller periodic box costs in accuracy (workflow rule
+dem_box_size, results/validation/dem_box_size.csv and .png).
+
+One scene's DEM at several box sizes L x L, all read up to a common time t_max. For each box:
+
+    error_q(L)   the difference of its run from the reference run (the largest box), in the
+                 validation norms of chute_workflow.comparison (ycom: RMS over t / h; f_L: RMS
+                 over (t, y) bins; v_x: RMS over (t, y) / max v_x), the reference scored as
+                 the report scores the model;
+    noise_q(L)   the seed-to-seed noise of one run where the box has a second seed: the RMS
+                 difference of the two seeds over sqrt 2 (as results/validation/dem_noise.csv);
+    f_L noise by averaging window W: the two seeds' f_L profiles, each averaged over
+                 consecutive blocks of W time units, RMS difference over sqrt 2: how long a
+                 window a profile needs for a given noise;
+    cpu_s        the run's CPU seconds to t_max (its record's CPU seconds times t_max / t_end:
+                 the cost per time unit of a segregating layer is close to constant).
+
+The error of a box holds its own seed noise and the reference's, so an error at the level of
+the noise is all a comparison of single runs can resolve.
+"""
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from chute_workflow import comparison
+
+QUANTITIES = ("ycom_L", "ycom_S", "f_L_profile", "v_x_profile")
+WINDOWS = (2.0, 10.0, 50.0, 100.0)  # averaging windows of the f_L noise, time units
+
+
+def up_to(frame: pd.DataFrame, t_max: float) -> pd.DataFrame:
+    return frame[frame["t"] <= t_max + 1e-9]
+
+
+def run_cost(run_json, t_max: float) -> tuple[float, int]:
+    """(CPU seconds to t_max, spheres) from a DEM run record."""
+    run = json.loads(Path(run_json).read_text())
+    cpu = max(run.get("cpu_s", math.nan), run.get("lammps_loop_s", 0.0) * run.get("mpi", 1) * run.get("threads", 1))
+    return cpu * min(1.0, t_max / float(run["t_end"])), int(run.get("n_small", 0) + run.get("n_large", 0))
+
+
+def difference(profiles, series, reference_profiles, reference_series) -> dict:
+    """Per quantity, the RMS difference of one run from another in the validation norms."""
+    found = comparison.errors(profiles, series, reference_profiles, reference_series,
+                              comparison.layer_height(reference_profiles))
+    return {q: found[q][0] for q in QUANTITIES}
+
+
+def block_means(profiles: pd.DataFrame, window: float) -> pd.DataFrame:
+    """f_L per (block of `window` time units, y): the mean over the windows in each block."""
+    block = np.floor((profiles["t"].to_numpy() - 1e-9) / window)
+    return profiles.assign(block=block).groupby(["block", "y"], as_index=False)["f_L"].mean()
+
+
+def window_noise(profiles_a: pd.DataFrame, profiles_b: pd.DataFrame, window: float) -> float:
+    """Seed-to-seed f_L noise of profiles averaged over `window`: RMS over (block, y) of the
+    difference of two seeds' block means, over sqrt 2 (bins of both seeds only)."""
+    joined = block_means(profiles_a, window).merge(block_means(profiles_b, window), on=["block", "y"])
+    values = (joined["f_L_x"] - joined["f_L_y"]).to_numpy()
+    values = values[np.isfinite(values)]
+    return float(np.sqrt(np.mean(values ** 2)) / math.sqrt(2.0)) if values.size else math.nan
+
+
+def study(boxes: list[dict], reference: str, t_max: float) -> pd.DataFrame:
+    """One row per box. boxes: [{scene, box, profiles, timeseries, run, replica (or None):
+    {profiles, timeseries}}]; reference: the scene every other is compared with."""
+    read = {b["scene"]: (up_to(pd.read_csv(b["profiles"]), t_max), up_to(pd.read_csv(b["timeseries"]), t_max))
+            for b in boxes}
+    reference_profiles, reference_series = read[reference]
+    rows = []
+    for b in sorted(boxes, key=lambda b: b["box"]):
+        profiles, series = read[b["scene"]]
+        cpu, spheres = run_cost(b["run"], t_max)
+        row = dict(box=b["box"], scene=b["scene"], spheres=spheres, cpu_s=cpu, t_max=t_max,
+                   reference=b["scene"] == reference)
+        errors = difference(profiles, series, reference_profiles, reference_series)
+        row.update({f"{q}_error": (0.0 if b["scene"] == reference else v) for q, v in errors.items()})
+        replica = b.get("replica")
+        if replica:
+            other = (up_to(pd.read_csv(replica["profiles"]), t_max), up_to(pd.read_csv(replica["timeseries"]), t_max))
+            noise = difference(*other, profiles, series)
+            row.update({f"{q}_seed_noise": v / math.sqrt(2.0) for q, v in noise.items()})
+            row.update({f"f_L_seed_noise_window_{w:g}": window_noise(profiles, other[0], w) for w in WINDOWS})
+        else:
+            row.update({f"{q}_seed_noise": math.nan for q in QUANTITIES})
+            row.update({f"f_L_seed_noise_window_{w:g}": math.nan for w in WINDOWS})
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def recommended_box(table: pd.DataFrame) -> tuple[float | None, str]:
+    """The smallest box whose difference from the reference is within the seed noise, in every
+    quantity, of the largest box with a second seed (the reference itself has none: its noise
+    is smaller still, so this is the lenient reading). Returns (box or None, the reason)."""
+    seeded = table[table["ycom_L_seed_noise"].notna()]
+    if seeded.empty:
+        return None, "no box has a second seed: no noise to judge the differences against"
+    noise_box = seeded.sort_values("box").iloc[-1]
+    noise = {q: noise_box[f"{q}_seed_noise"] for q in QUANTITIES}
+    for _, row in table.sort_values("box").iterrows():
+        if all(row[f"{q}_error"] <= noise[q] for q in QUANTITIES):
+            return float(row["box"]), f"within the seed noise of the {noise_box['box']:g} d box in every quantity"
+    return None, f"no box is within the seed noise of the {noise_box['box']:g} d box in every quantity"
+
+
+def figure(table: pd.DataFrame, path) -> None:
+    """Error (filled) and seed noise (open) of each quantity against CPU seconds, log axes."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    others = table[~table["reference"].astype(bool)]
+    fig, axes = plt.subplots(1, len(QUANTITIES), figsize=(4 * len(QUANTITIES), 3.6), constrained_layout=True)
+    for ax, q in zip(axes, QUANTITIES):
+        ax.loglog(others["cpu_s"], others[f"{q}_error"], "o-", label="difference from the largest box")
+        noisy = table[table[f"{q}_seed_noise"].notna()]
+        ax.loglog(noisy["cpu_s"], noisy[f"{q}_seed_noise"], "s--", mfc="none", label="seed-to-seed noise")
+        for _, row in others.iterrows():
+            ax.annotate(f"{row['box']:g} d", (row["cpu_s"], row[f"{q}_error"]), fontsize=7, xytext=(3, 3),
+                        textcoords="offset points")
+        ax.set(xlabel="DEM CPU s to t_max", title=comparison.NORMS.get(q, q), ylabel=q)
+    axes[0].legend(fontsize=7)
+    fig.suptitle(f"DEM box size: t <= {table['t_max'].iloc[0]:g}, reference {table.loc[table['reference'], 'box'].iloc[0]:g} d box")
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
