@@ -1,17 +1,24 @@
-"""Calibrate the closure constants the paper does not state, on training scenes only.
+"""Calibrate the closure constants the paper does not state, and choose a segregation form,
+on training scenes only.
 
-The drag coefficient c (and, where asked, the constant k of v_seg ~ (1 - f_L)(1 + k f_L) / c)
-is fitted by minimising, over the training scenes, the squared error of both species' ycom change since the
-first DEM window (RMS over the DEM output times, as a fraction of the DEM layer height;
-`ycom_change_error`), with the model run exactly as in the pipeline (DEM initial profile and
-amount of material). The report's metric is the absolute ycom error, which also holds the
-start geometry. The
-stress anisotropy a and the diffusivity constant b, where the rheology fit measured them,
-are frozen at their DEM-measured values first (config calibration.measured_a, measured_b). Search: Nelder-Mead in (ln c[, k]) from the defaults. c and k are nearly degenerate
-on LNB training scenes (both scale the segregation speed: a fit of both to data made with
-c = 5, k = 0.5 lands near c = 4.1, k = 0 with the same ycom), so the default fits c alone. The frozen values go to
-calibration.yaml, which every scene's continuum run then uses (unless the scene sets them);
-held-back scenes never enter the fit.
+For each form of config calibration.forms (continuum/segregation_forms: the paper's and its
+alternatives) the constants it names (c and the form's own: k, q, n_phi, ell) are fitted by
+least squares (scipy's trust-region reflective, bounded; c searched as ln c) of the residuals
+of both species' ycom change since the first DEM window, per DEM output time, over the DEM
+layer height (`change_residuals`; their sum of squares is `ycom_change_error`), with the
+model run exactly as in the pipeline (DEM initial profile and amount of material). The
+report's metric is the absolute ycom error, which also holds the start geometry. The stress
+anisotropy a and the diffusivity constant b, where the rheology fit measured them, are frozen
+at their DEM-measured values first (config calibration.measured_a, measured_b).
+
+Choosing a form: leave-one-out cross-validation within the training scenes. Each form is
+refitted without one training scene (from its full fit) and scored on the one left out (RMS of
+its ycom change error / h); the form with the lowest RMS of those scores is chosen, the fewest
+constants on a tie. Uncertainty of each fitted constant: from the curvature of the objective,
+s^2 (J^T J)^-1 (a lower bound: the residuals are correlated in time) and the jackknife spread
+of the leave-one-out fits. The chosen form and constants go to calibration.yaml, which every
+scene's continuum run then uses (unless the scene sets them); every form's row goes to
+closure_forms.csv. Held-back scenes never enter the fit or the choice.
 
 Closure sets (continuum/parameters.py): the fit starts from the `paper` set, named in every
 training run and in calibration.yaml (`closures: paper`), never from the packaged calibrated
@@ -19,7 +26,8 @@ set, so an earlier calibration cannot leak into what this one fits or freezes. c
 records its provenance: the training DEM runs (run record, seed, box, spheres, SHA-256 of the
 DEM files read), the rheology layers and table the frozen values came from, the date and the
 commit. Where asked (`package`), the same mapping is also written as the packaged closure set
-`calibrated` (continuum/closure_sets/calibrated.yaml), the default of every model run.
+`calibrated` (continuum/closure_sets/calibrated.yaml), the default of every model run; the
+workflow does that in its own rule (package_closure_set).
 """
 import datetime
 import hashlib
