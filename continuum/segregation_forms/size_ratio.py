@@ -2,10 +2,10 @@
 
     S = r^(-q):   v_seg = U (1 - f_L) r^(-q),  U with the constant c
 
-The paper's F(r) and alpha carry the size-ratio dependence of the segregation force; the
-drag c pi eta d_L v grows with d_L = r alone. DEM of large spheres among small ones finds the
-segregation velocity to rise less than that with r beyond r ~ 2 (Jing et al. 2020 measure the
-force; the drag at large r is not given), so q is fitted. The form is ours; q = 0 is the paper.
+The paper's F(r) and alpha carry the size-ratio dependence of the segregation force, and its
+drag c pi eta d_L v grows with d_L = r alone. Our DEM steady states at r = 2 and 3 are less
+segregated than that flux gives, which a drag growing faster with r would explain; so q is
+fitted on training scenes at several r. The form is ours; q = 0 is the paper.
 """
 NAME = "size_ratio"
 EQUATION = "S = r^(-q)"
