@@ -92,7 +92,7 @@ SCENE_CASES = [
     ("form-number", changed(segregation_form=2), "segregation_form"),
     ("form-paper-plus-other", changed(segregation_form="paper+asymmetric"), "segregation_form"),
     ("form-twice", changed(segregation_form="asymmetric+asymmetric"), "segregation_form"),
-    ("params-k-without-its-form", changed(params={"k": 0.5}), "params.k"),
+    ("params-k-without-its-form", changed(closures="paper", params={"k": 0.5}), "params.k"),
     ("params-q-in-another-form", changed(segregation_form="asymmetric", params={"q": 1}), "params.q"),
     ("params-q-too-large", changed(segregation_form="size_ratio", params={"q": 9}), "params.q"),
     ("params-n-phi-negative", changed(segregation_form="packing_drag", params={"n_phi": -1}), "params.n_phi"),
