@@ -63,6 +63,7 @@ localrules:
     validation_table,
     dem_noise,
     solids_fraction_check,
+    mixture_diffusivity,
 
 
 onsuccess:

@@ -306,6 +306,10 @@ class Plan:
             files["rheology"] = f"{self.results}/validation/rheology_fit.csv"
         return files
 
+    def mixture_diffusion_scenes(self) -> list[str]:
+        """Mixtures whose DEM dumped sphere heights (dem.diffusion_from): D measured in a mixture."""
+        return [name for name in self.diffusion_scenes if not self.scenes[name]["monodisperse"]]
+
     def closure_study_scenes(self) -> list[str]:
         """The scenes every calibrated form is scored on: mixtures with DEM and the model, but
         not replicas (another seed of a scene already there)."""
@@ -385,6 +389,8 @@ class Plan:
             files["closure_study"] = f"{results}/validation/closure_study.csv"
         if self.replicas:
             files["dem_noise"] = f"{results}/validation/dem_noise.csv"
+        if self.rheology_scenes and self.mixture_diffusion_scenes():
+            files["mixture_diffusivity"] = f"{results}/validation/mixture_diffusivity.csv"
         if self.rheology_scenes and self.mixture_dem_scenes:
             files["solids_fraction_table"] = f"{results}/validation/solids_fraction_check.csv"
             files["solids_fraction_figure"] = f"{results}/validation/solids_fraction_check.png"

@@ -129,3 +129,21 @@ def test_b_is_not_measured_without_diffusion_files(tmp_path):
     fit = fit_layers(tmp_path, with_diffusion=())
     assert np.isnan(fit.loc["b", "fitted"]) and "not measured" in fit.loc["b", "note"]
     assert fit.loc["b", "n_points"] == 0
+
+
+def test_mixture_b_is_recovered_with_d_mix_from_the_local_composition():
+    """Synthetic msd of a segregated mixture (f_L from 0 at the base to 1 at the top, r = 2):
+    msd_y = 2 b |gammadot| d_mix^2 tau + 0.002 with b = 0.04 gives b = 0.04 back; read with
+    d = 1 instead of d_mix it would not."""
+    from chute_workflow.diffusion import mixture_b
+
+    heights, taus = np.arange(0.5, 14.0, 1.0), [1, 2, 4, 8, 16, 32, 64]
+    f_l, rate = heights / 14.0, np.full(heights.size, 0.5)
+    d_mix = 1.0 + f_l  # r = 2
+    msd = pd.DataFrame([dict(y=y, tau=tau, msd_y=2 * 0.04 * g * d ** 2 * tau + 0.002, count=1000)
+                        for y, g, d in zip(heights, rate, d_mix) for tau in taus])
+    profiles = pd.DataFrame([dict(t=t, y=y, gammadot=g, f_L=f) for t in (100.0, 200.0)
+                             for y, g, f in zip(heights, rate, f_l)])
+    found = mixture_b(msd, profiles, 2.0, t_from=100.0, height=14.0, margin=2.0)
+    assert found["b"] == pytest.approx(0.04, rel=1e-6) and found["bins"] == 10
+    assert found["b_std_error"] == pytest.approx(0.0, abs=1e-9)

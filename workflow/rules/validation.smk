@@ -112,6 +112,26 @@ rule closure_study:
         "../scripts/closure_study.py"
 
 
+rule mixture_diffusivity:
+    """D = b |gammadot| d_mix^2 checked in the steady mixtures: b measured, beside the
+    monodisperse b of the rheology fit."""
+    input:
+        rheology=f"{RESULTS}/validation/rheology_fit.csv",
+        scenes=[SCENES[name]["path"] for name in PLAN.mixture_diffusion_scenes()],
+        profiles=[dem_file(name, "profiles.csv") for name in PLAN.mixture_diffusion_scenes()],
+        diffusion=[dem_file(name, "diffusion.csv") for name in PLAN.mixture_diffusion_scenes()],
+    output:
+        f"{RESULTS}/validation/mixture_diffusivity.csv",
+    params:
+        names=PLAN.mixture_diffusion_scenes(),
+    log:
+        f"{RESULTS}/validation/logs/mixture_diffusivity.log",
+    conda:
+        "../../envs/continuum.yaml"
+    script:
+        "../scripts/mixture_diffusivity.py"
+
+
 rule validation_table:
     input:
         metrics=rules.collect_metrics.output.metrics,

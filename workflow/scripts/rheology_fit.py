@@ -35,11 +35,9 @@ import yaml
 from scipy.optimize import curve_fit
 
 from chute_core.species import RHO_P
+from chute_workflow.diffusion import DIFFUSIVE_STRAIN, diffusivity
 
 DIAMETER = 1.0  # monodisperse layers of small spheres (d_mix = d)
-# Past a shear strain of about one a sphere's vertical motion has decorrelated (ballistic
-# and caged start behind it): msd_y grows linearly in tau from there on.
-DIFFUSIVE_STRAIN = 1.0
 # Beyond a diameter of vertical travel a sphere samples the D of other heights (and the
 # boundary layers): the fit stops there.
 LOCAL_MSD = DIAMETER ** 2
@@ -155,27 +153,13 @@ def fit_anisotropy(points: pd.DataFrame) -> dict:
                   "check": float(layers["a_overburden"].mean()), "note": note, **basis(points)}}
 
 
-def diffusivity(msd: pd.DataFrame, gammadot: np.ndarray) -> np.ndarray:
-    """D_y per height bin: msd_y = 2 D_y tau + c fitted over the bin's diffusive lags, those with
-    |gammadot| tau >= DIFFUSIVE_STRAIN and msd_y <= LOCAL_MSD (gammadot at the bin centres, in
-    the order of y); NaN where fewer than two lags qualify."""
-    table = msd.pivot(index="y", columns="tau", values="msd_y").sort_index()
-    taus = table.columns.to_numpy(dtype=float)
-    result = np.full(len(table), np.nan)
-    for row, (rate, values) in enumerate(zip(np.abs(gammadot), table.to_numpy())):
-        lags = (rate * taus >= DIFFUSIVE_STRAIN) & (values <= LOCAL_MSD)  # NaN (lag absent): never
-        if lags.sum() >= 2:
-            result[row] = np.polyfit(taus[lags], values[lags], 1)[0] / 2.0
-    return result
-
-
 def diffusion_points(msd: pd.DataFrame, steady: pd.DataFrame, theta: float, margin: float) -> pd.DataFrame:
     """Bulk diffusion bins of one layer: y, |gammadot| (steady profile, interpolated to the bin
     centre), D_y and the local b = D_y / (|gammadot| d^2); bins without a diffusive range dropped."""
     y = np.sort(msd["y"].unique())
     rate = np.abs(np.interp(y, steady["y"], steady["gammadot"]))
     points = pd.DataFrame({"angle_deg": math.degrees(theta), "y": y, "gammadot": rate,
-                           "D_y": diffusivity(msd, rate)})
+                           "D_y": diffusivity(msd, rate, LOCAL_MSD)})
     points["b"] = points["D_y"] / (points["gammadot"] * DIAMETER ** 2)
     inside = (y > margin) & (y < layer_height(steady) - margin)
     return points[inside & points["D_y"].notna().to_numpy()]
