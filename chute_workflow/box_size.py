@@ -13,7 +13,8 @@ One scene's DEM at several box sizes L x L, all read up to a common time t_max. 
                  consecutive blocks of W time units, RMS difference over sqrt 2: how long a
                  window a profile needs for a given noise;
     cpu_s        the run's CPU seconds to t_max (its record's CPU seconds times t_max / t_end:
-                 the cost per time unit of a segregating layer is close to constant).
+                 the cost per time unit of a segregating layer is close to constant), not
+                 LAMMPS's loop time, which is wall time and grows when the machine is busy.
 
 The error of a box holds its own seed noise and the reference's, so an error at the level of
 the noise is all a comparison of single runs can resolve.
@@ -37,10 +38,19 @@ def up_to(frame: pd.DataFrame, t_max: float) -> pd.DataFrame:
     return frame[frame["t"] <= t_max + 1e-9]
 
 
+# A record whose CPU seconds are below this share of LAMMPS's loop time is one of the old
+# records that kept only the last attempt of a resumed run; its loop time is the better floor.
+# (Above it, CPU seconds are the truth: the loop time is wall time and grows on a busy machine.)
+LEDGER_LOST = 0.05
+
+
 def run_cost(run_json, t_max: float) -> tuple[float, int]:
     """(CPU seconds to t_max, spheres) from a DEM run record."""
     run = json.loads(Path(run_json).read_text())
-    cpu = max(run.get("cpu_s", math.nan), run.get("lammps_loop_s", 0.0) * run.get("mpi", 1) * run.get("threads", 1))
+    cpu = run.get("cpu_s", math.nan)
+    loop = run.get("lammps_loop_s", 0.0) * run.get("mpi", 1) * run.get("threads", 1)
+    if not cpu >= LEDGER_LOST * loop:  # NaN too
+        cpu = loop
     return cpu * min(1.0, t_max / float(run["t_end"])), int(run.get("n_small", 0) + run.get("n_large", 0))
 
 

@@ -49,6 +49,16 @@ def test_known_differences_and_noise_are_read_back(tmp_path):
     assert math.isnan(table.loc["b20", "ycom_L_seed_noise"])
 
 
+def test_cost_is_cpu_seconds_not_the_loop_wall_time(tmp_path):
+    """On a busy machine LAMMPS's loop (wall) time is several times the CPU time: the CPU time
+    counts; only an old record that lost its ledger (CPU << loop) falls back to the loop time."""
+    run = tmp_path / "run.json"
+    run.write_text(json.dumps({"cpu_s": 259.0, "lammps_loop_s": 1567.0, "t_end": 500.0, "n_small": 462, "n_large": 137}))
+    assert box_size.run_cost(run, 250.0) == (pytest.approx(129.5), 599)
+    run.write_text(json.dumps({"cpu_s": 0.5, "lammps_loop_s": 1891.0, "t_end": 500.0}))
+    assert box_size.run_cost(run, 500.0)[0] == pytest.approx(1891.0)
+
+
 def test_the_recommended_box_is_the_smallest_within_the_noise():
     row = lambda box, error, noise: dict(box=box, reference=box == 20, **{f"{q}_error": error for q in box_size.QUANTITIES},
                                          **{f"{q}_seed_noise": noise for q in box_size.QUANTITIES})
