@@ -38,19 +38,10 @@ def up_to(frame: pd.DataFrame, t_max: float) -> pd.DataFrame:
     return frame[frame["t"] <= t_max + 1e-9]
 
 
-# A record whose CPU seconds are below this share of LAMMPS's loop time is one of the old
-# records that kept only the last attempt of a resumed run; its loop time is the better floor.
-# (Above it, CPU seconds are the truth: the loop time is wall time and grows on a busy machine.)
-LEDGER_LOST = 0.05
-
-
 def run_cost(run_json, t_max: float) -> tuple[float, int]:
     """(CPU seconds to t_max, spheres) from a DEM run record."""
     run = json.loads(Path(run_json).read_text())
-    cpu = run.get("cpu_s", math.nan)
-    loop = run.get("lammps_loop_s", 0.0) * run.get("mpi", 1) * run.get("threads", 1)
-    if not cpu >= LEDGER_LOST * loop:  # NaN too
-        cpu = loop
+    cpu = comparison.dem_cpu_seconds(run)
     return cpu * min(1.0, t_max / float(run["t_end"])), int(run.get("n_small", 0) + run.get("n_large", 0))
 
 

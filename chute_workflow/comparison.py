@@ -156,3 +156,16 @@ def base_offset(alignment_json) -> float:
     if alignment_json is None:
         return 0.0
     return float(json.loads(Path(alignment_json).read_text()).get("base_offset", 0.0))
+
+
+# A record whose CPU seconds are below this share of LAMMPS's loop time is one of the old
+# records that kept only the last attempt of a resumed run; its loop time is the better floor.
+# Above it, CPU seconds are the truth: the loop time is wall time and grows on a busy machine.
+LEDGER_LOST = 0.05
+
+
+def dem_cpu_seconds(run: dict) -> float:
+    """The CPU seconds of a DEM run from its record (lammps_inputs run.json)."""
+    cpu = run.get("cpu_s", float("nan"))
+    loop = run.get("lammps_loop_s", 0.0) * run.get("mpi", 1) * run.get("threads", 1)
+    return cpu if cpu >= LEDGER_LOST * loop else loop  # NaN (no ledger): the loop time

@@ -14,7 +14,8 @@ import numpy as np
 import pandas as pd
 
 from chute_core.steady import steady_state
-from chute_workflow.comparison import MODELS, NORMS, QUANTITIES, base_offset, layer_height, scene_errors
+from chute_workflow.comparison import (MODELS, NORMS, QUANTITIES, base_offset, dem_cpu_seconds, layer_height,
+                                       scene_errors)
 
 
 def benchmark_cost(path):
@@ -32,11 +33,11 @@ def cost_columns(files, model):
     dem_run = json.loads(Path(files["dem_run"]).read_text()) if "dem_run" in files else {}
     model_run = json.loads(Path(files[f"{model}_run"]).read_text()) if f"{model}_run" in files else {}
     record.update(
-        # LAMMPS's own loop time is a floor: a resumed run's record has held only the last
-        # attempt's wall and CPU seconds (seen: 0.5 s for a 1891 s run resumed at its end).
+        # LAMMPS's own loop time is a floor of the wall time: a resumed run's record has held
+        # only the last attempt's (seen: 0.5 s for a 1891 s run resumed at its end). CPU: the
+        # record's ledger, the loop time only where an old record lost it (dem_cpu_seconds).
         dem_wall_s=max(dem_run.get("wall_s", np.nan), dem_run.get("lammps_loop_s", 0.0)),
-        dem_cpu_s=max(dem_run.get("cpu_s", np.nan),
-                      dem_run.get("lammps_loop_s", 0.0) * dem_run.get("mpi", 1) * dem_run.get("threads", 1)),
+        dem_cpu_s=dem_cpu_seconds(dem_run) if dem_run else np.nan,
         dem_benchmark_wall_s=dem_benchmark_wall,
         dem_atoms=dem_run.get("n_small", 0) + dem_run.get("n_large", 0) if dem_run else np.nan,
         dem_box="x".join(f"{v:g}" for v in dem_run["box"]) if dem_run.get("box") else "",
