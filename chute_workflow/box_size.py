@@ -16,8 +16,8 @@ One scene's DEM at several box sizes L x L, all read up to a common time t_max. 
                  the cost per time unit of a segregating layer is close to constant), not
                  LAMMPS's loop time, which is wall time and grows when the machine is busy.
 
-The error of a box holds its own seed noise and the reference's, so an error at the level of
-the noise is all a comparison of single runs can resolve.
+The error of a box holds its own seed noise and the reference's: two runs that differ by noise
+alone differ by about sqrt(2) sigma, the limit `recommended_box` judges against.
 """
 from __future__ import annotations
 
@@ -95,18 +95,21 @@ def study(boxes: list[dict], reference: str, t_max: float) -> pd.DataFrame:
 
 
 def recommended_box(table: pd.DataFrame) -> tuple[float | None, str]:
-    """The smallest box whose difference from the reference is within the seed noise, in every
-    quantity, of the largest box with a second seed (the reference itself has none: its noise
-    is smaller still, so this is the lenient reading). Returns (box or None, the reason)."""
+    """The smallest box below the reference whose difference from it is within the noise of a
+    difference of two runs, sqrt(2) sigma_q, in every quantity, with sigma_q the seed noise of
+    the largest box that has a second seed (the reference, larger, is quieter: the test is the
+    lenient one). Returns (box or None, the reason)."""
     seeded = table[table["ycom_L_seed_noise"].notna()]
     if seeded.empty:
         return None, "no box has a second seed: no noise to judge the differences against"
     noise_box = seeded.sort_values("box").iloc[-1]
-    noise = {q: noise_box[f"{q}_seed_noise"] for q in QUANTITIES}
-    for _, row in table.sort_values("box").iterrows():
-        if all(row[f"{q}_error"] <= noise[q] for q in QUANTITIES):
-            return float(row["box"]), f"within the seed noise of the {noise_box['box']:g} d box in every quantity"
-    return None, f"no box is within the seed noise of the {noise_box['box']:g} d box in every quantity"
+    limit = {q: math.sqrt(2.0) * noise_box[f"{q}_seed_noise"] for q in QUANTITIES}
+    for _, row in table[~table["reference"].astype(bool)].sort_values("box").iterrows():
+        if all(row[f"{q}_error"] <= limit[q] for q in QUANTITIES):
+            return float(row["box"]), (f"within sqrt(2) x the seed noise of the {noise_box['box']:g} d box "
+                                       "in every quantity")
+    return None, (f"no box below the reference is within sqrt(2) x the seed noise of the "
+                  f"{noise_box['box']:g} d box in every quantity")
 
 
 def figure(table: pd.DataFrame, path) -> None:

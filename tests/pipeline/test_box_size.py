@@ -60,11 +60,15 @@ def test_cost_is_cpu_seconds_not_the_loop_wall_time(tmp_path):
 
 
 def test_the_recommended_box_is_the_smallest_within_the_noise():
+    """Two runs that differ only by noise differ by sqrt(2) sigma: that is the limit, with sigma
+    the seed noise of the largest seeded box; the reference itself is never the answer."""
     row = lambda box, error, noise: dict(box=box, reference=box == 20, **{f"{q}_error": error for q in box_size.QUANTITIES},
                                          **{f"{q}_seed_noise": noise for q in box_size.QUANTITIES})
-    table = pd.DataFrame([row(6, 0.05, 0.02), row(8, 0.015, 0.012), row(10, 0.008, 0.01), row(20, 0.0, math.nan)])
+    table = pd.DataFrame([row(6, 0.05, 0.02), row(8, 0.015, 0.012), row(10, 0.013, 0.01), row(20, 0.0, math.nan)])
     box, why = box_size.recommended_box(table)
-    assert box == 10 and "10 d box" in why  # 8 d is within its own noise, not the 10 d box's
+    assert box == 10 and "10 d box" in why  # 0.013 <= sqrt(2) 0.01; 8 d's 0.015 is not
+    box, why = box_size.recommended_box(table.assign(ycom_L_error=[0.05, 0.05, 0.05, 0.0]))
+    assert box is None and "no box below the reference" in why
     box, why = box_size.recommended_box(table.assign(ycom_L_seed_noise=math.nan))
     assert box is None and "no box has a second seed" in why
 
