@@ -19,6 +19,7 @@ from pathlib import Path
 import pandas as pd
 import yaml
 
+from chute_core.contract import write_text_atomically
 from chute_core.steady import final_window, steady_state
 from chute_workflow.comparison import layer_height, scene_errors
 from chute_workflow.model_scene import prepare
@@ -82,6 +83,4 @@ def main(forms_csv, calibration_yaml, cases, out_csv, processes=1):
     table.insert(1, "chosen", table["form"].map(chosen))
     cv = dict(zip(forms["form"], forms["cv_score"]))
     table.insert(2, "cv_score", table["form"].map(cv))
-    tmp = Path(out_csv).with_name(f".{Path(out_csv).name}.tmp")
-    table.to_csv(tmp, index=False, float_format="%.6g")
-    tmp.replace(out_csv)
+    write_text_atomically(out_csv, table.to_csv(index=False, float_format="%.6g"))

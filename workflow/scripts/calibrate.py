@@ -34,7 +34,6 @@ import hashlib
 import json
 import logging
 import math
-import os
 import shutil
 import subprocess
 import tempfile
@@ -45,11 +44,12 @@ import pandas as pd
 import yaml
 from scipy.optimize import least_squares
 
+from chute_core.contract import write_text_atomically
 from chute_workflow.closure_set import closure_set_text
 from chute_workflow.comparison import layer_height, series_on_dem_times
 from chute_workflow.model_scene import prepare
+from chute_workflow.planning import check_calibration_form
 from continuum import run_scene
-from continuum.segregation_forms import form_named
 
 
 def measured_closures(rheology_csv, names):
@@ -97,13 +97,6 @@ def code_commit(repo=Path(__file__).resolve().parents[2]) -> str:
         return git("rev-parse", "HEAD") + ("-dirty" if dirty else "")
     except (OSError, subprocess.CalledProcessError):
         return "unknown (no git checkout)"
-
-
-def write_atomically(path, text: str) -> None:
-    """Nothing half-written under the final name: a temporary file, then a rename."""
-    tmp = Path(path).with_name(f".{Path(path).name}.tmp{os.getpid()}")
-    tmp.write_text(text)
-    os.replace(tmp, path)
 
 
 def change_residuals(model_series, dem_series, height):
@@ -246,12 +239,7 @@ def main(training, fixed, out_yaml, out_trace, forms=None, max_evaluations=60, m
     per-form table `out_forms` and the trace of every model run."""
     forms = dict(forms or {"paper": ["c"]})
     for form, names in forms.items():
-        form_named(form)  # raises for an unknown form
-        unknown = sorted(set(names) - set(SEARCH))
-        idle = sorted(set(names) - {"c"} - set(form_named(form).parameters))
-        if unknown or idle:
-            raise ValueError(f"config calibration.forms.{form}: cannot fit {unknown + idle} (allowed: c and the "
-                             f"form's own {list(form_named(form).parameters)})")
+        check_calibration_form(form, names)  # the plan's rule: c and the form's own constants
     trace = []
     names_of_training = [case["name"] for case in training]
     with tempfile.TemporaryDirectory() as workdir:
@@ -298,12 +286,12 @@ def main(training, fixed, out_yaml, out_trace, forms=None, max_evaluations=60, m
                        "date": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ"),
                        "commit": code_commit()},
     }, sort_keys=False)
-    write_atomically(out_yaml, text)
+    write_text_atomically(out_yaml, text)
     if out_forms:
-        write_atomically(out_forms, pd.DataFrame(rows).to_csv(index=False, float_format="%.6g"))
+        write_text_atomically(out_forms, pd.DataFrame(rows).to_csv(index=False, float_format="%.6g"))
     if package:
-        write_atomically(package[0], closure_set_text(text, package[1]))
-    write_atomically(out_trace, pd.DataFrame(trace).to_csv(index=False, float_format="%.6g"))
+        write_text_atomically(package[0], closure_set_text(text, package[1]))
+    write_text_atomically(out_trace, pd.DataFrame(trace).to_csv(index=False, float_format="%.6g"))
 
 
 if __name__ == "__main__":
