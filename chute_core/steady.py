@@ -50,3 +50,21 @@ def steady_state(t, ycom_L, ycom_S, height: float) -> dict:
     known = [value for value in drifts.values() if np.isfinite(value)]
     steady = bool(known) and all(value <= DRIFT_TOLERANCE for value in known) and t_end - t.min() >= 2 * window
     return {"steady": steady, "drift_L": drifts["L"], "drift_S": drifts["S"], "window": window, "t_end": t_end}
+
+
+def settling_time(t, ycom_L, ycom_S, height: float, tolerance: float = DRIFT_TOLERANCE) -> float:
+    """The first output time after which each species' ycom stays within `tolerance` x height of
+    its final value: when a run that is steady at its end got there. NaN for an empty run; a
+    species absent (all NaN) is left out."""
+    t = np.asarray(t, dtype=float)
+    if not t.size:
+        return float("nan")
+    settled = t[0]
+    for values in (ycom_L, ycom_S):
+        values = np.asarray(values, dtype=float)
+        if not np.isfinite(values).any():
+            continue
+        away = np.flatnonzero(~(np.abs(values - values[-1]) <= tolerance * height))
+        if away.size:
+            settled = max(settled, t[min(away[-1] + 1, t.size - 1)])
+    return float(settled)

@@ -17,21 +17,31 @@ One scene's DEM at several box sizes L x L, all read up to a common time t_max. 
                  LAMMPS's loop time, which is wall time and grows when the machine is busy.
 
 The error of a box holds its own seed noise and the reference's: two runs that differ by noise
-alone differ by about sqrt(2) sigma, the limit `recommended_box` judges against.
+alone differ by about sqrt(2) sigma, the limit `recommended_box` judges against (column
+`recommended`).
+
+What the reference box costs to its steady state: its CPU seconds per time unit (to t_max) times
+the time the model, on the reference scene with its closures, takes to settle (t_steady_model:
+chute_core.steady.settling_time of a model run long enough to be steady). The model, not DEM,
+because no DEM run of this layer reaches its steady state; the DEM cost per time unit of a
+segregating layer is close to constant, so the estimate scales.
 """
 from __future__ import annotations
 
 import json
+import logging
 import math
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
+from chute_core.steady import settling_time
 from chute_workflow import comparison
 
 QUANTITIES = ("ycom_L", "ycom_S", "f_L_profile", "v_x_profile")
 WINDOWS = (2.0, 10.0, 50.0, 100.0)  # averaging windows of the f_L noise, time units
+STEADY_T_END = 20000.0  # the model run that finds t_steady: a 24 d layer at r = 1.5 settles by t ~ 3300
 
 
 def up_to(frame: pd.DataFrame, t_max: float) -> pd.DataFrame:
@@ -110,6 +120,29 @@ def recommended_box(table: pd.DataFrame) -> tuple[float | None, str]:
                                        "in every quantity")
     return None, (f"no box below the reference is within sqrt(2) x the seed noise of the "
                   f"{noise_box['box']:g} d box in every quantity")
+
+
+def model_settling_time(scene: dict) -> tuple[float, dict]:
+    """(t_steady, the closure record) of the model on `scene` (its DEM section dropped), run to
+    STEADY_T_END; NaN where even that run is not steady."""
+    from continuum import solve  # the solver only where the study needs it
+
+    model_scene = {key: value for key, value in scene.items() if key != "dem"}
+    model_scene.update(t_end=STEADY_T_END, output_every=10.0)
+    solution = solve(model_scene, warn=logging.warning)
+    series, record = solution.timeseries, solution.record
+    if not record["steady_state"]["steady"]:
+        return math.nan, record["closures"]
+    return settling_time(solution.times, series["ycom_L"], series["ycom_S"], float(scene["layer_height"])), \
+        record["closures"]
+
+
+def with_cost_to_steady(table: pd.DataFrame, t_steady: float) -> pd.DataFrame:
+    """Each box's CPU seconds per time unit and to the model's t_steady; which box is recommended."""
+    box, _ = recommended_box(table)
+    per_time = table["cpu_s"] / table["t_max"]
+    return table.assign(cpu_s_per_time_unit=per_time, t_steady_model=t_steady, cpu_s_to_steady=per_time * t_steady,
+                        recommended=table["box"] == box if box is not None else False)
 
 
 def figure(table: pd.DataFrame, path) -> None:

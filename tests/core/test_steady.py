@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from chute_core.steady import DRIFT_TOLERANCE, steady_state
+from chute_core.steady import DRIFT_TOLERANCE, settling_time, steady_state
 
 
 def test_a_relaxed_series_is_steady_and_a_drifting_one_is_not():
@@ -35,3 +35,15 @@ def test_the_tolerance_is_the_seed_noise_and_the_window_at_least_a_hundred():
 def test_a_run_shorter_than_its_two_windows_is_never_steady():
     t = np.arange(2.0, 181.0, 2.0)
     assert not steady_state(t, np.full(t.size, 5.0), np.full(t.size, 3.0), 10.0)["steady"]
+
+
+def test_settling_time_of_an_exponential_relaxation_is_tau_log_of_amplitude_over_tolerance():
+    tau, height, amplitude = 150.0, 20.0, 4.0
+    t = np.arange(0.0, 5001.0, 0.5)
+    large = 10.0 - amplitude * np.exp(-t / tau)
+    small = 8.0 + 0.5 * amplitude * np.exp(-t / tau)  # settles sooner: half the amplitude
+    expected = tau * np.log(amplitude / (DRIFT_TOLERANCE * height))
+    assert settling_time(t, large, small, height) == pytest.approx(expected, abs=0.5)
+    assert settling_time(t, small, np.full(t.size, np.nan), height) == pytest.approx(
+        tau * np.log(0.5 * amplitude / (DRIFT_TOLERANCE * height)), abs=0.5)
+    assert settling_time(t, np.full(t.size, 3.0), np.full(t.size, 5.0), height) == 0.0

@@ -104,3 +104,24 @@ def test_the_pipeline_builds_the_study_from_the_archive_alone(tmp_path):
     assert list(table.index) == ["bx6", "bx12"] and table.loc["bx6", "ycom_L_error"] == pytest.approx(0.02, rel=1e-6)
     assert table.loc["bx6", "f_L_profile_seed_noise"] > 0 and math.isnan(table.loc["bx12", "f_L_profile_seed_noise"])
     assert (tmp_path / "results/validation/dem_box_size.png").stat().st_size > 10_000
+
+
+def test_cost_to_steady_scales_the_cost_per_time_unit_and_marks_the_recommended_box():
+    row = lambda box, error, noise, cpu: dict(box=box, reference=box == 20, cpu_s=cpu, t_max=500.0,
+                                              **{f"{q}_error": error for q in box_size.QUANTITIES},
+                                              **{f"{q}_seed_noise": noise for q in box_size.QUANTITIES})
+    table = pd.DataFrame([row(8, 0.05, 0.02, 100.0), row(10, 0.013, 0.01, 250.0), row(20, 0.0, math.nan, 2000.0)])
+    costed = box_size.with_cost_to_steady(table, t_steady=3000.0).set_index("box")
+    assert costed.loc[20, "cpu_s_per_time_unit"] == pytest.approx(4.0)
+    assert costed.loc[20, "cpu_s_to_steady"] == pytest.approx(12000.0)
+    assert list(costed["recommended"]) == [False, True, False]
+
+
+def test_the_model_settles_a_thinner_layer_sooner():
+    """t_steady from the model (the cost estimate's clock): finite, and shorter for a thinner
+    layer (segregation and diffusion both cross a shorter distance)."""
+    scene = dict(name="thin", size_ratio=1.5, f_large=0.5, angle_deg=25, layer_height=10, initial="lnb",
+                 t_end=10, output_every=2, continuum={"cells": 60}, dem={"box": [10, 10]})
+    thin, closures = box_size.model_settling_time(scene)
+    thick, _ = box_size.model_settling_time({**scene, "layer_height": 16})
+    assert 0 < thin < thick < box_size.STEADY_T_END and closures["set"] == "calibrated"

@@ -26,6 +26,9 @@ if BOX_STUDY:
                 runs=[dem_file(s, "run.json") for s in BOX_STUDY["boxes"]],
                 replica_profiles=[dem_file(r, "profiles.csv") for r in _replica_of.values()],
                 replica_timeseries=[dem_file(r, "timeseries.csv") for r in _replica_of.values()],
+                # the model's time to steady state on it, for the cost of the reference box to steady state
+                reference_scene=SCENES[BOX_STUDY["reference"]]["path"],
+                closures=CLOSURE_SET,
             output:
                 table=report(BOX_SIZE_OUTPUTS[0], caption="../report/dem_box_size.rst", category="Validation"),
                 figure=report(BOX_SIZE_OUTPUTS[1], caption="../report/dem_box_size.rst", category="Validation"),
