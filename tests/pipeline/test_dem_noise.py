@@ -90,3 +90,26 @@ def test_table_without_a_measured_pair_leaves_the_columns_empty():
     metrics = pd.DataFrame([metrics_row("s", q, 0.05) for q in ("ycom_L", "ycom_S")])
     table = validation_table.validation_table(metrics, {"s": "held_back"}, {"s": 1.5}, validation_table.read_noise([]))
     assert table[["ycom_seed_noise", "f_L_seed_noise"]].isna().all().all() and table["seed_noise_from"].iloc[0] == ""
+
+
+def test_finite_size_error_of_the_scenes_box_widens_the_dem_band():
+    """Each scene takes the box-size error of the largest studied box not larger than its own
+    (12 d between 10 and 14 takes 10 d's, the conservative side); its DEM band is seed noise and
+    finite-size error combined in quadrature; checks get none."""
+    scenes = {"ten": ("held_back", "10x10"), "twelve": ("held_back", "12x12"), "twenty": ("held_back", "20x20"),
+              "four": ("held_back", "4x4"), "mono": ("check", "10x10")}
+    metrics = pd.DataFrame([{**metrics_row(s, q, 0.05), "dem_box": box} for s, (_, box) in scenes.items()
+                            for q in ("ycom_L", "ycom_S", "f_L_profile", "v_x_profile")])
+    noise = pd.DataFrame(dem_noise.noise_rows("ten", "ten-seed2", {
+        "ycom_L": (0.004, 0, 0, 1), "ycom_S": (0.006, 0, 0, 1), "f_L_profile": (0.03, 0, 0, 1),
+        "v_x_profile": (0.02, 0, 0, 1), "v_avg": (0.01, 0, 0, 1)}))
+    boxes = pd.DataFrame([dict(box=b, scene=f"b{b}", reference=b == 20, ycom_L_error=e, ycom_S_error=e / 2,
+                               f_L_profile_error=2 * e, v_x_profile_error=3 * e)
+                          for b, e in ((6, 0.04), (10, 0.008), (14, 0.003), (20, 0.0))])
+    table = validation_table.validation_table(metrics, {s: r for s, (r, _) in scenes.items()},
+                                              {s: 1.5 for s in scenes}, noise, boxes).set_index("scene")
+    assert table.loc["ten", "ycom_box_error"] == 0.008 and table.loc["ten", "v_x_box_error"] == pytest.approx(0.024)
+    assert table.loc["twelve", "ycom_box_error"] == 0.008 and "10 d box against 20 d" in table.loc["twelve", "box_error_from"]
+    assert table.loc["ten", "ycom_dem_band"] == pytest.approx(0.01)  # hypot(0.006, 0.008)
+    assert table.loc["twenty", "ycom_box_error"] == 0.0 and table.loc["twenty", "ycom_dem_band"] == pytest.approx(0.006)
+    assert np.isnan(table.loc["four", "ycom_box_error"]) and np.isnan(table.loc["mono", "ycom_box_error"])

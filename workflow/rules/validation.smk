@@ -35,6 +35,14 @@ WRITES_CLOSURE_SET = bool(CALIBRATION) and Path(RESULTS).resolve() == (REPO / "r
 PACKAGED_OUTPUTS = [CLOSURE_SET] if WRITES_CLOSURE_SET else []
 
 
+# The box-size study's table, committed (config finite_size_table): each scene's finite-size error.
+FINITE_SIZE_TABLE = config.get("finite_size_table")
+if FINITE_SIZE_TABLE and not Path(FINITE_SIZE_TABLE).is_file():
+    raise WorkflowError(
+        f"config finite_size_table: {FINITE_SIZE_TABLE} does not exist; it is made by rule dem_box_size "
+        "(snakemake --cores 1 --configfile workflow/config/dem_box_size.yaml), or leave the key out")
+
+
 rule calibrate:
     input:
         unpack(calibration_inputs),
@@ -136,6 +144,7 @@ rule validation_table:
     input:
         metrics=rules.collect_metrics.output.metrics,
         dem_noise=[f"{RESULTS}/validation/dem_noise.csv"] if REPLICAS else [],
+        finite_size=[FINITE_SIZE_TABLE] if FINITE_SIZE_TABLE else [],
     output:
         report(
             f"{RESULTS}/validation/validation_metrics.csv",

@@ -64,6 +64,12 @@ properties:
       t_max: {type: number, exclusiveMinimum: 0, description: "the common time all runs are read to"}
     required: [boxes, reference, t_max]
     additionalProperties: false
+  finite_size_table:
+    description: >
+      a committed box-size table (rule dem_box_size, results/validation/dem_box_size.csv):
+      the validation table states each scene's DEM finite-size error from it, and the DEM
+      noise band of the validation becomes the seed noise and that error combined
+    type: string
   replicas:
     description: >
       DEM replicas: scene name -> the scene it repeats with another DEM seed (both among

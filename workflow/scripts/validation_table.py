@@ -14,6 +14,13 @@ seed-to-seed noise of one run (dem_noise.csv: RMS difference of two seeds / sqrt
 pair named in seed_noise_from: the scene's own pair where it has one, else the first pair
 measured, applied to the other mixtures as an estimate; empty for checks and where no pair
 was measured.
+*_box_error is the finite-size error of the scene's DEM box where the config names a box-size
+table (finite_size_table; rule dem_box_size): the difference of a run in that box from one in the
+study's largest box, in the same norms (ycom: the larger species), measured on the training
+scene only and applied to every mixture as an estimate; a box between two studied sizes takes
+the smaller one's error (conservative); box_error_from names the rows used. ycom_dem_band is
+the DEM's uncertainty the model's ycom error is compared with: seed noise and finite-size error
+combined, sqrt(ycom_seed_noise^2 + ycom_box_error^2).
 t_end is the DEM run's length and steady whether it reached its steady state (chute_core.steady:
 each species' ycom drift over the final 20 % of the run, at least 100 time units, at most 0.005 h,
 the seed-to-seed noise of ycom); errors are over the whole run, transient and steady part alike.
@@ -61,7 +68,37 @@ def seed_noise_columns(scene: str, role: str, noise: pd.DataFrame) -> dict:
             **{column: float(values.reindex(quantities).max()) for column, quantities in SEED_NOISE_COLUMNS.items()}}
 
 
-def validation_table(metrics: pd.DataFrame, roles: dict, size_ratios: dict, noise: pd.DataFrame) -> pd.DataFrame:
+BOX_ERROR_COLUMNS = {"ycom_box_error": ("ycom_L_error", "ycom_S_error"), "f_L_box_error": ("f_L_profile_error",),
+                     "v_x_box_error": ("v_x_profile_error",)}
+
+
+def box_side(dem_box: str) -> float:
+    """The smaller side of a DEM box written as in metrics.csv ("10x10")."""
+    return min(float(side) for side in str(dem_box).split("x"))
+
+
+def finite_size_columns(dem_box: str, role: str, boxes: pd.DataFrame | None) -> dict:
+    """The finite-size error of a scene's DEM box from the box-size table: the row of the
+    largest studied box not larger than the scene's; zero at or above the study's reference box;
+    NaN without a table, for checks, and below the smallest studied box."""
+    empty = {"box_error_from": "", **{column: np.nan for column in BOX_ERROR_COLUMNS}}
+    if boxes is None or role == "check" or boxes.empty:
+        return empty
+    side = box_side(dem_box)
+    reference = boxes[boxes["reference"].astype(bool)].iloc[0]
+    if side >= reference["box"]:
+        return {"box_error_from": f"{reference['box']:g} d box (the study's reference)",
+                **{column: 0.0 for column in BOX_ERROR_COLUMNS}}
+    studied = boxes[boxes["box"] <= side + 1e-9].sort_values("box")
+    if studied.empty:
+        return empty
+    row = studied.iloc[-1]
+    return {"box_error_from": f"{row['box']:g} d box against {reference['box']:g} d ({row['scene']})",
+            **{column: float(max(row[c] for c in sources)) for column, sources in BOX_ERROR_COLUMNS.items()}}
+
+
+def validation_table(metrics: pd.DataFrame, roles: dict, size_ratios: dict, noise: pd.DataFrame,
+                     boxes: pd.DataFrame | None = None) -> pd.DataFrame:
     compared = metrics[metrics["model"].isin(["continuum", "continuum_oneway"]) & metrics["error"].notna()]
     rows = []
     for scene, group in compared.groupby("scene"):
@@ -74,6 +111,7 @@ def validation_table(metrics: pd.DataFrame, roles: dict, size_ratios: dict, nois
         role = roles[scene]
         seed = seed_noise_columns(scene, role, noise)
         goal = goal_of(size_ratios[scene]) if role == "held_back" else None
+        finite_size = finite_size_columns(two_way["dem_box"], role, boxes)
         rows.append(dict(
             scene=scene, role=role, size_ratio=size_ratios[scene],
             ycom_error=ycom, ycom_L_error=value("continuum", "ycom_L"), ycom_S_error=value("continuum", "ycom_S"),
@@ -85,6 +123,8 @@ def validation_table(metrics: pd.DataFrame, roles: dict, size_ratios: dict, nois
             f_L_seed_noise=seed["f_L_seed_noise"],
             v_x_profile_error=value("continuum", "v_x_profile"),
             v_x_seed_noise=seed["v_x_seed_noise"], seed_noise_from=seed["seed_noise_from"],
+            **finite_size,
+            ycom_dem_band=float(np.hypot(seed["ycom_seed_noise"], finite_size["ycom_box_error"])),
             oneway_ycom_error=worse_species(value("continuum_oneway", "ycom_L"), value("continuum_oneway", "ycom_S")),
             oneway_f_L_profile_error=value("continuum_oneway", "f_L_profile"),
             goal=(f"ycom_error <= {goal:g}" if goal is not None else ""),
@@ -114,6 +154,7 @@ def read_noise(paths) -> pd.DataFrame:
 
 if __name__ == "__main__":
     logging.basicConfig(filename=snakemake.log[0], level=logging.INFO)
+    boxes = pd.read_csv(snakemake.input.finite_size[0]) if snakemake.input.finite_size else None
     table = validation_table(pd.read_csv(snakemake.input.metrics), snakemake.params.roles,
-                             snakemake.params.size_ratios, read_noise(snakemake.input.dem_noise))
+                             snakemake.params.size_ratios, read_noise(snakemake.input.dem_noise), boxes)
     table.to_csv(snakemake.output[0], index=False, float_format="%.6g")
