@@ -158,14 +158,8 @@ def base_offset(alignment_json) -> float:
     return float(json.loads(Path(alignment_json).read_text()).get("base_offset", 0.0))
 
 
-# A record whose CPU seconds are below this share of LAMMPS's loop time is one of the old
-# records that kept only the last attempt of a resumed run; its loop time is the better floor.
-# Above it, CPU seconds are the truth: the loop time is wall time and grows on a busy machine.
-LEDGER_LOST = 0.05
-
-
 def dem_cpu_seconds(run: dict) -> float:
-    """The CPU seconds of a DEM run from its record (lammps_inputs run.json)."""
-    cpu = run.get("cpu_s", float("nan"))
-    loop = run.get("lammps_loop_s", 0.0) * run.get("mpi", 1) * run.get("threads", 1)
-    return cpu if cpu >= LEDGER_LOST * loop else loop  # NaN (no ledger): the loop time
+    """The CPU seconds of a DEM run from its record (lammps_inputs run.json): every attempt's,
+    from the runner's ledger. Not LAMMPS's loop time, which is wall time and grows on a busy
+    machine. NaN for a record without them."""
+    return float(run.get("cpu_s", float("nan")))

@@ -51,12 +51,10 @@ def test_known_differences_and_noise_are_read_back(tmp_path):
 
 def test_cost_is_cpu_seconds_not_the_loop_wall_time(tmp_path):
     """On a busy machine LAMMPS's loop (wall) time is several times the CPU time: the CPU time
-    counts; only an old record that lost its ledger (CPU << loop) falls back to the loop time."""
+    of the record's ledger counts, scaled to t_max."""
     run = tmp_path / "run.json"
     run.write_text(json.dumps({"cpu_s": 259.0, "lammps_loop_s": 1567.0, "t_end": 500.0, "n_small": 462, "n_large": 137}))
     assert box_size.run_cost(run, 250.0) == (pytest.approx(129.5), 599)
-    run.write_text(json.dumps({"cpu_s": 0.5, "lammps_loop_s": 1891.0, "t_end": 500.0}))
-    assert box_size.run_cost(run, 500.0)[0] == pytest.approx(1891.0)
 
 
 def test_the_recommended_box_is_the_smallest_within_the_noise():

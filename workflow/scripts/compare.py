@@ -33,10 +33,8 @@ def cost_columns(files, model):
     dem_run = json.loads(Path(files["dem_run"]).read_text()) if "dem_run" in files else {}
     model_run = json.loads(Path(files[f"{model}_run"]).read_text()) if f"{model}_run" in files else {}
     record.update(
-        # LAMMPS's own loop time is a floor of the wall time: a resumed run's record has held
-        # only the last attempt's (seen: 0.5 s for a 1891 s run resumed at its end). CPU: the
-        # record's ledger, the loop time only where an old record lost it (dem_cpu_seconds).
-        dem_wall_s=max(dem_run.get("wall_s", np.nan), dem_run.get("lammps_loop_s", 0.0)),
+        # both over every attempt of a resumed run (the runner's ledger)
+        dem_wall_s=dem_run.get("wall_s", np.nan),
         dem_cpu_s=dem_cpu_seconds(dem_run) if dem_run else np.nan,
         dem_benchmark_wall_s=dem_benchmark_wall,
         dem_atoms=dem_run.get("n_small", 0) + dem_run.get("n_large", 0) if dem_run else np.nan,
