@@ -15,6 +15,7 @@ from __future__ import annotations
 import difflib
 import glob
 import json
+import os
 import sys
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -134,6 +135,7 @@ def load_scene_table(patterns, repo: Path, what: str = "scenes") -> dict[str, di
             "diffusion": (scene.dem or {}).get("diffusion_from") is not None,
             "continuum": scene.continuum is not None,
             "monodisperse": scene.monodisperse,
+            "closures": scene.closures,  # the scene's own closure set; None: the default
         }
     return table
 
@@ -343,12 +345,37 @@ class Plan:
             files["alignment"] = f"{self.results}/{scene}/continuum/alignment.json"
         return files
 
+    def closure_file(self, scene: str) -> str | None:
+        """The file a scene's model runs take their closure values from, as a target (None for
+        the set `paper`, which is in the code): the scene's own `closures`, else the config's
+        calibration where it calibrates (model_scene.prepare), else the default set
+        `calibrated`, whose values are the packaged continuum/closure_sets/calibrated.yaml."""
+        import continuum.parameters
+        from continuum.parameters import DEFAULT_CLOSURES, PACKAGED_CALIBRATION
+
+        own = self.scenes[scene]["closures"]
+        if own is None and self.calibration:
+            return f"{self.results}/validation/calibration.yaml"
+        choice = DEFAULT_CLOSURES if own is None else own
+        if choice == "paper":
+            return None
+        if choice == "calibrated":  # the file the model reads (in this repository: validation.smk's CLOSURE_SET)
+            return os.path.relpath(Path(continuum.parameters.__file__).parent / PACKAGED_CALIBRATION, self.cwd)
+        path = Path(choice)  # a calibration file: the working directory, else the scene's folder
+        if not path.is_absolute() and not (self.cwd / path).exists():
+            path = Path(self.scenes[scene]["path"]).parent / path
+        return str(path.relative_to(self.cwd)) if path.is_absolute() and path.is_relative_to(self.cwd) else str(path)
+
     def continuum_scene_inputs(self, scene: str) -> dict:
         """DEM files the continuum scene is prepared from (none for a continuum-only scene), and
-        the calibrated closure constants where the config calibrates."""
+        the file of the closure set its model runs on (closure_file), so that a new calibration
+        reruns them: `calibration` where it is the config's calibration (the rule's script
+        hands it to the scene), else `closures`."""
         files = {}
-        if self.calibration:
-            files["calibration"] = f"{self.results}/validation/calibration.yaml"
+        closures = self.closure_file(scene)
+        if closures is not None:
+            by_config = self.calibration and self.scenes[scene]["closures"] is None
+            files["calibration" if by_config else "closures"] = closures
         if self.scenes[scene]["dem"]:
             files["dem_profiles"] = self.dem_file(scene, "profiles.csv")
             files["dem_run"] = self.dem_file(scene, "run.json")

@@ -2,13 +2,15 @@
 from __future__ import annotations
 
 import json
+import os
 import shutil
+import time
 
 import pytest
 import yaml
 
 from chute_workflow.planning import DEM_KEYS, Plan, PlanError
-from tests.helpers import REPO
+from tests.helpers import REPO, run_snakemake
 
 
 def config(**changes):
@@ -103,3 +105,79 @@ def test_replica_pairs_and_their_inputs(tmp_path):
 
 def test_the_dem_definition_is_what_an_archive_is_keyed_on():
     assert "dem" in DEM_KEYS and "continuum" not in DEM_KEYS and "params" not in DEM_KEYS
+
+
+PACKAGED = REPO / "continuum/closure_sets/calibrated.yaml"  # the set `calibrated`
+
+
+def test_each_model_job_depends_on_the_closure_file_it_runs_on(tmp_path):
+    """The default scenes (`closures: calibrated`) list the packaged set as an input of their
+    model scene, so a new calibration reruns their model runs; `paper` needs no file; a scene's
+    own calibration file is found as the model finds it (working directory, else its folder)."""
+    plan = Plan(config(scenes=["workflow/scenes/default/*.yaml"]), REPO, cwd=REPO, say=quiet)
+    assert len(plan.continuum_scenes) == 3
+    for name in plan.continuum_scenes:
+        assert plan.continuum_scene_inputs(name)["closures"] == "continuum/closure_sets/calibrated.yaml"
+    # a scene without `closures` gets the same default, named from any working directory
+    scenes = tmp_path / "scenes"
+    scenes.mkdir()
+    raw = yaml.safe_load((REPO / "workflow/scenes/ci/ci-model-only.yaml").read_text())
+    for name, closures in (("default", None), ("paper", "paper"), ("own", "cal.yaml")):
+        own = {"closures": closures} if closures else {}
+        (scenes / f"{name}.yaml").write_text(yaml.safe_dump({**raw, "name": name, **own}))
+    (scenes / "cal.yaml").write_text(yaml.safe_dump({"closures": "paper", "params": {"c": 1.5}}))
+    plan = Plan(config(scenes=[str(scenes / "[dop]*.yaml")]), tmp_path, cwd=tmp_path / "work", say=quiet)
+    assert plan.continuum_scene_inputs("default") == {"closures": os.path.relpath(PACKAGED, tmp_path / "work")}
+    assert plan.continuum_scene_inputs("paper") == {}
+    assert plan.continuum_scene_inputs("own") == {"closures": str(scenes / "cal.yaml")}
+    inside = Plan(config(scenes=[str(scenes / "[dop]*.yaml")]), tmp_path, cwd=tmp_path, say=quiet)
+    assert inside.closure_file("own") == "scenes/cal.yaml"
+
+
+def test_a_calibrating_config_runs_its_scenes_on_its_own_calibration_without_a_cycle():
+    """Validation: every model scene that names no set depends on the calibration this run
+    writes, none on the packaged copy (rule package_closure_set writes that from the
+    calibration), and the calibration reads DEM and the rheology only, never a model output."""
+    validation = yaml.safe_load((REPO / "workflow/config/validation.yaml").read_text())
+    plan = Plan(config(**validation), REPO, cwd=REPO, say=quiet)
+    assert plan.continuum_scenes and plan.calibration
+    for name in plan.continuum_scenes:
+        inputs = plan.continuum_scene_inputs(name)
+        assert inputs["calibration"] == "results/validation/calibration.yaml" and "closures" not in inputs
+    read = [path for value in plan.calibration_inputs().values() for path in ([value] if isinstance(value, str) else value)]
+    assert read and not [path for path in read if "/continuum" in path or "calibrated.yaml" in path]
+
+
+@pytest.mark.pipeline
+def test_a_new_calibration_makes_snakemake_rerun_the_default_model_runs(tmp_path):
+    """The default model-only scene with its model outputs in place: nothing to do; once the
+    packaged closure set is newer than them (as after a new calibration; the outputs are made
+    older rather than the shared file touched), a dry run plans the model scene and run again."""
+    default = REPO / "workflow/scenes/default/r1.5-lnb-f0.50-model.yaml"
+    scene = tmp_path / default.name
+    scene.write_text(default.read_text())
+    before = PACKAGED.stat().st_mtime - 1000
+    os.utime(scene, (before, before))
+    (tmp_path / "config.yaml").write_text(yaml.safe_dump({"scenes": [str(scene)]}))
+    work = tmp_path / "work"
+    folder = work / "results/r1.5-lnb-f0.50-model/continuum"
+    folder.mkdir(parents=True)
+    outputs = [folder / name for name in ("scene.yaml", "initial_fit.csv", "alignment.json",
+                                          "profiles.csv", "timeseries.csv", "run.json")]
+
+    def outputs_from(start):  # in the order the jobs make them
+        for i, path in enumerate(outputs):
+            path.touch()
+            os.utime(path, (start + i, start + i))
+
+    def dry_run():
+        done = run_snakemake("results/r1.5-lnb-f0.50-model/continuum/run.json", "-n", "--cores", "1",
+                             "--configfile", str(tmp_path / "config.yaml"), workdir=work)
+        return done.stdout + done.stderr
+
+    outputs_from(time.time() - 100)
+    assert "Nothing to be done" in dry_run()
+    outputs_from(before + 10)
+    planned = dry_run()
+    assert "rule continuum_scene:" in planned and "rule continuum_run:" in planned, planned
+    assert "closure_sets/calibrated.yaml" in planned.split("rule continuum_scene:")[1].split("rule ")[0]

@@ -4,6 +4,9 @@
 
 rule continuum_scene:
     input:
+        # DEM's files where the scene has DEM, and the file of the closure set the model runs on
+        # (the packaged `calibrated` set by default, the config's calibration where it calibrates;
+        # none for `paper`): a new calibration reruns the model (Plan.closure_file)
         unpack(continuum_scene_inputs),
         scene=scene_file,
     output:
