@@ -4,12 +4,13 @@ set from the same mapping, and every model run of a calibrating config uses that
 import pandas as pd
 import pytest
 import yaml
+from pathlib import Path
 
 import continuum
 import continuum.parameters
 from chute_workflow.model_scene import prepare
 from continuum.parameters import read_calibration
-from tests.helpers import workflow_script
+from tests.helpers import REPO, workflow_script
 from tests.pipeline.test_calibrate import synthetic_training
 
 calibrate = workflow_script("calibrate")
@@ -85,3 +86,24 @@ def test_report_names_each_model_runs_closure_set(tmp_path):
     assert "continuum: closure set <b>calibrated</b> (continuum/closure_sets/calibrated.yaml; calibrated " in text
     assert "continuum_oneway: closure set <b>paper</b>" in text and "scene overrides: c = 2" in text
     assert html_report.closures_used(tmp_path / "no-such-scene") == ""
+
+
+def test_committed_default_run_is_of_the_packaged_calibration():
+    """docs/default_run (the README's numbers) names each model run's closure set; a run on
+    `calibrated` must have the packaged set's form, constants and calibration date, else the
+    committed default run is of an older calibration: rerun `make run && make docs`."""
+    docs = workflow_script("default_run_docs")
+    table = pd.read_csv(REPO / "docs/default_run/summary.csv")
+    stale = "docs/default_run is stale (an older calibration, or none named): run `make run && make docs`"
+    assert "closure_set" in table and table["closure_set"].notna().all(), stale
+    packaged = yaml.safe_load((Path(continuum.parameters.__file__).parent
+                               / continuum.parameters.PACKAGED_CALIBRATION).read_text())
+    runs = table[table["closure_set"] == "calibrated"]
+    assert len(runs), "the default run names no model run on the set `calibrated`"
+    for row in runs.itertuples():
+        constants = docs.parse_constants(row.closure_constants)
+        assert constants.keys() == packaged["params"].keys(), f"{row.scene} {row.model}: {stale}"
+        for name, value in packaged["params"].items():
+            assert constants[name] == pytest.approx(value, rel=1e-5), f"{row.scene} {row.model} {name}: {stale}"
+        assert row.closure_form == packaged.get("form", "paper"), f"{row.scene} {row.model}: {stale}"
+        assert row.calibration_date == packaged["provenance"]["date"], f"{row.scene} {row.model}: {stale}"

@@ -100,6 +100,29 @@ def test_default_run_page_is_made_from_its_table_alone(tmp_path):
     assert page == default_run_docs.render(table)  # the CSV round trip loses nothing shown
 
 
+def test_default_run_names_each_model_runs_closure_set_and_the_v_avg_error(tmp_path):
+    """Per model run: the v_avg error, and from its run.json the closure set, form, constants,
+    the scene's overrides and the calibration date; the page lists each set under the table."""
+    calibrated = {"set": "calibrated", "form": "asymmetric", "values": {"c": 0.58335025, "a": 0.0833374, "k": -0.97615},
+                  "overrides": {}, "provenance": {"provenance": {"date": "2026-12-16T18:51:59Z"}}}
+    paper = {"set": "paper", "form": "paper", "values": {}, "overrides": {"c": 2.0}, "provenance": {}}
+    closures = {("mix", "continuum"): calibrated, ("mix", "continuum_oneway"): paper, ("mono", "continuum"): calibrated}
+    table = default_run_docs.summary(metrics_frame(), {}, closures)
+    assert table.loc[2, "v_avg_error"] == pytest.approx(0.06)  # the monodisperse check
+    assert table.loc[0, "closure_constants"] == "a=0.0833374 c=0.58335 k=-0.97615"
+    assert default_run_docs.parse_constants(table.loc[0, "closure_constants"])["c"] == pytest.approx(0.58335)
+    assert (table.loc[0, "closure_form"], table.loc[0, "calibration_date"]) == ("asymmetric", "2026-12-16T18:51:59Z")
+    assert table.loc[1, "closure_overrides"] == "c=2" and pd.isna(table.loc[1, "calibration_date"])
+    assert pd.isna(table.loc[3, "closure_set"])  # no run.json record: nothing invented
+    table.to_csv(tmp_path / "summary.csv", index=False, float_format="%.6g")
+    page = default_run_docs.render(pd.read_csv(tmp_path / "summary.csv"))
+    assert page == default_run_docs.render(table)
+    assert ("- `calibrated`, form asymmetric: a = 0.0833374, c = 0.58335, k = -0.97615; calibrated "
+            "2026-12-16T18:51:59Z (mix continuum, mono continuum)") in page
+    assert "- `paper`, form paper: the values of continuum/parameters.py; the scene sets c = 2 (mix continuum_oneway)" in page
+    assert "| closure set |" in page and "| calibrated |" in page and "v_avg error" in page
+
+
 def test_committed_default_run_page_matches_the_committed_numbers():
     """README's numbers: docs/default_run/summary.md must be what summary.csv gives (rerun
     `snakemake docs --cores 2` after a default run), and every figure the README shows exists."""

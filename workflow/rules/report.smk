@@ -99,6 +99,9 @@ if config["scenes"] == DEFAULT_SCENES:
         input:
             metrics=rules.collect_metrics.output.metrics,
             profiles=[f"{RESULTS}/{scene}/{source}/profiles.csv" for scene in SCENES for source in PLAN.sources_of(scene)],
+            # each model run's record: the closure set it used
+            runs=[f"{RESULTS}/{scene}/{source}/run.json" for scene in SCENES for source in PLAN.sources_of(scene)
+                  if source != "dem"],
             figures=list(DOCS_FIGURES.values()),
         output:
             table=f"{DOCS}/summary.csv",
