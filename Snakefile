@@ -73,3 +73,9 @@ onsuccess:
     if metrics.is_file():
         subprocess.run([sys.executable, CONSOLE, "summary", str(metrics),
                         "--report", str(Path(RESULTS) / "report/report.html")], check=False)
+
+
+onerror:
+    # a failed run: which job failed and where its log is (snakemake's error above has the rest)
+    import subprocess, sys
+    subprocess.run([sys.executable, CONSOLE, "failure", *([log] if isinstance(log, str) else log)], check=False)

@@ -7,6 +7,8 @@
     python scripts/console.py summary results/report/metrics.csv [--report PATH]
         the short table printed when a run ends: per scene its errors and costs, and where
         the report is.
+    python scripts/console.py failure SNAKEMAKE_LOG
+        printed when a run fails: each failed job's rule and log, and snakemake's own log.
 
 Progress is read from lines with "t = X / T_END" (the DEM runner's and the model's own
 progress output; the model refreshes its line with carriage returns). Speed and ETA are the
@@ -143,6 +145,39 @@ def summary_text(metrics_csv: Path, report: Path | None) -> str:
     return "\n".join(lines + notes)
 
 
+FAILED_RULE = re.compile(r"^Error in rule (\S+?):")
+JOB_LOG = re.compile(r"^\s+log:\s*(.+?)(?:\s+\(check log file\(s\) for error details\))?\s*$")
+
+
+def failed_jobs(snakemake_log: Path) -> list[tuple[str, str]]:
+    """(rule, its log or '') of each `Error in rule` block of a snakemake log."""
+    try:
+        lines = Path(snakemake_log).read_text(errors="replace").splitlines()
+    except OSError:
+        return []
+    failed, rule = [], None
+    for line in lines:
+        match = FAILED_RULE.match(line)
+        if match:
+            rule = match.group(1)
+            failed.append((rule, ""))
+        elif rule is not None and line.startswith((" ", "\t")):
+            log = JOB_LOG.match(line)
+            if log:
+                failed[-1] = (rule, log.group(1))
+        else:
+            rule = None
+    return failed
+
+
+def failure_text(snakemake_logs: list[Path]) -> str:
+    jobs = [job for path in snakemake_logs for job in failed_jobs(path)]
+    lines = ["chute-seg: the run failed" + ("; the failed job's log:" if jobs else "")]
+    lines += [f"  {rule}: {log or '(no log: see the error above)'}" for rule, log in jobs]
+    lines += [f"snakemake's log: {path}" for path in snakemake_logs]
+    return "\n".join(lines)
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python scripts/console.py", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -154,11 +189,16 @@ def main(argv: list[str] | None = None) -> int:
     summary = commands.add_parser("summary", help="per scene: errors and costs from metrics.csv")
     summary.add_argument("metrics", type=Path)
     summary.add_argument("--report", type=Path)
+    failure = commands.add_parser("failure", help="a failed run: each failed job's log")
+    failure.add_argument("logs", type=Path, nargs="*", help="snakemake's log of the run")
     args = parser.parse_args(argv)
     if args.command == "progress":
         if not args.every > 0:
             parser.error(f"--every must be > 0 seconds, got {args.every}")
         return progress_main(args)
+    if args.command == "failure":
+        print(failure_text(args.logs), file=sys.stderr)
+        return 0
     print(summary_text(args.metrics, args.report))
     return 0
 

@@ -185,6 +185,21 @@ def test_run_summary_names_each_scene_with_errors_costs_and_the_report(tmp_path)
     assert text.splitlines()[-1] == f"report: {(tmp_path / 'report.html').resolve()}"
 
 
+def test_a_failed_run_names_each_failed_jobs_log(tmp_path):
+    """onerror (Snakefile): from snakemake's log, the rule and log of every failed job."""
+    log = tmp_path / "run.snakemake.log"
+    log.write_text("localrule continuum_scene:\n    log: results/s/logs/continuum_scene.log\n    jobid: 1\n"
+                   "Error in rule continuum_run:\n    message: None\n    jobid: 0\n"
+                   "    log: results/s/logs/continuum_run.log (check log file(s) for error details)\n"
+                   "    shell:\n        python -m continuum ...\n"
+                   "Error in rule collect_metrics:\n    jobid: 4\nShutting down, this might take some time.\n")
+    assert console.failed_jobs(log) == [("continuum_run", "results/s/logs/continuum_run.log"), ("collect_metrics", "")]
+    lines = console.failure_text([log]).splitlines()
+    assert lines == ["chute-seg: the run failed; the failed job's log:", "  continuum_run: results/s/logs/continuum_run.log",
+                     "  collect_metrics: (no log: see the error above)", f"snakemake's log: {log}"]
+    assert console.failure_text([tmp_path / "none.log"]).splitlines()[0] == "chute-seg: the run failed"
+
+
 CHROMIUM_FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
                   "--disable-component-update", "--disable-sync", "--no-first-run", "--hide-scrollbars"]
 
