@@ -1,39 +1,92 @@
-"""The README's tables, written from committed results: the validation table (from
-results/validation/validation_metrics.csv) and what each closure buys (from
-results/validation/closure_forms.csv and closure_study.csv).
+"""The result numbers of README.md and docs/model.md, written from the committed results.
 
-    python -m chute_workflow.tables            # rewrite both blocks in README.md from the committed tables
+    python -m chute_workflow.tables            # rewrite every block below from the committed results
 
-Each block sits between its markers below; tests/pipeline/test_readme_tables.py fails when the
-committed README differs from what the committed tables give, so its numbers cannot go stale.
+Each block sits between `<!-- NAME: written by ...; do not edit -->` and `<!-- NAME end -->`
+(`markers`); BLOCKS says which file holds it and what writes it. tests/pipeline/test_readme_tables.py
+fails when a committed file differs from what the committed results give, and checks the numbers
+quoted in the prose around the blocks, so no number of these pages can go stale.
 """
 from __future__ import annotations
 
 import math
 import sys
+import textwrap
 from pathlib import Path
 
 import pandas as pd
+import yaml
 
-START = "<!-- validation-table: written by `python -m chute_workflow.tables`; do not edit -->"
-END = "<!-- validation-table end -->"
 ROOT = Path(__file__).resolve().parents[1]
-TABLE = ROOT / "results/validation/validation_metrics.csv"
-CLOSURE_START = "<!-- closure-study: written by `python -m chute_workflow.tables`; do not edit -->"
-CLOSURE_END = "<!-- closure-study end -->"
-FORMS_TABLE = ROOT / "results/validation/closure_forms.csv"
-STUDY_TABLE = ROOT / "results/validation/closure_study.csv"
+VALIDATION = ROOT / "results/validation"
+TABLE = VALIDATION / "validation_metrics.csv"
+FORMS_TABLE = VALIDATION / "closure_forms.csv"
+STUDY_TABLE = VALIDATION / "closure_study.csv"
+RHEOLOGY_TABLE = VALIDATION / "rheology_fit.csv"
+RHEOLOGY_POINTS = VALIDATION / "rheology_points.csv"
+NOISE_TABLE = VALIDATION / "dem_noise.csv"
+SOLIDS_TABLE = VALIDATION / "solids_fraction_check.csv"
+CALIBRATION = VALIDATION / "calibration.yaml"
+CLOSURE_SET = ROOT / "continuum/closure_sets/calibrated.yaml"
+
+SMALL_R = 2.0  # the goal 0.03 of h holds up to this size ratio (the validation table's goal column)
+F_L_NOISE_GOAL = 1.5  # issue 9: f_L profile error at most 1.5 times the DEM seed noise at r <= 2
+G_TOLERANCE = 0.005  # DEM's g this close to the paper's counts as on it: half a per cent of phi
+LABELS = {"a": "a (stress anisotropy)", "b": "b (diffusivity)"}
+NUMBER_WORDS = ("none", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "eleven", "twelve")
+
+
+def markers(name: str) -> tuple[str, str]:
+    return f"<!-- {name}: written by `python -m chute_workflow.tables`; do not edit -->", f"<!-- {name} end -->"
 
 
 def _num(value, digits=3) -> str:
     return "-" if value is None or (isinstance(value, float) and math.isnan(value)) else f"{value:.{digits}f}"
 
 
+def _wrap(text: str, indent: str = "") -> str:
+    """A paragraph or list item wrapped as the hand-written prose around it: scene names and
+    value ± error unbroken, and no line starting with "- " (it would open a list)."""
+    kept = text.replace(" ± ", "\0±\0").replace(" - ", "\0-\0")
+    wrapped = textwrap.fill(kept, width=96, subsequent_indent=indent, break_on_hyphens=False, break_long_words=False)
+    return wrapped.replace("\0±\0", " ± ").replace("\0-\0", " - ")
+
+
+def _and(names) -> str:
+    names = list(names)
+    return names[0] if len(names) == 1 else ", ".join(names[:-1]) + " and " + names[-1]
+
+
+def in_words(number: int) -> str:
+    return NUMBER_WORDS[number] if 0 <= number < len(NUMBER_WORDS) else str(number)
+
+
+def _count(number: int, noun: str) -> str:
+    return f"{in_words(number)} {noun}" + ("" if number == 1 else "s")
+
+
+def _range(values, fmt: str) -> str:
+    low, high = format(min(values), fmt), format(max(values), fmt)
+    return low if low == high else f"{low} to {high}"
+
+
+def value_with_error(value: float, error: float) -> str:
+    """value ± error, the error to two significant digits where they start with 1 or 2, else one,
+    and the value to the same decimals."""
+    significant = 2 if f"{error:.1e}"[0] in "12" else 1
+    decimals = max(0, significant - 1 - math.floor(math.log10(error)))
+    return f"{value:.{decimals}f} ± {error:.{decimals}f}"
+
+
+def _true(value) -> bool:
+    return str(value).lower() == "true"
+
+
 def _goal(row) -> str:
     if row["role"] != "held_back":
         return "-"
     if isinstance(row["goal"], str) and row["goal"]:
-        return "met" if str(row["goal_met"]).lower() == "true" else "**missed**"
+        return "met" if _true(row["goal_met"]) else "**missed**"
     return "reported as is"
 
 
@@ -44,12 +97,82 @@ def validation_markdown(table: pd.DataFrame) -> str:
              "v_x profile error | goal (0.03 at r <= 2, 0.05 at r <= 3) | DEM t_end | steady | DEM CPU s | model s |",
              "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for _, row in rows.iterrows():
-        steady = "yes" if str(row["steady"]).lower() == "true" else "no"
+        steady = "yes" if _true(row["steady"]) else "no"
         lines.append(f"| {row['scene']} | {row['role']} | {row['size_ratio']:g} | {_num(row['ycom_L_error'])} / "
                      f"{_num(row['ycom_S_error'])} | {_num(row['oneway_ycom_error'])} | "
                      f"{_num(row['f_L_profile_error'])} | {_num(row['v_x_profile_error'])} | {_goal(row)} | "
                      f"{row['t_end']:g} | {steady} | {row['dem_cpu_s']:.0f} | {row['continuum_wall_s']:.1f} |")
-    return "\n".join([START, *lines, END])
+    return "\n".join(lines)
+
+
+def _worse_species(row) -> str:
+    return "large" if row["ycom_L_error"] >= row["ycom_S_error"] else "small"
+
+
+def _values(params: dict, names) -> str:
+    return ", ".join(f"{name} = {params[name]:.3g}" for name in names)
+
+
+def validation_summary_markdown(table: pd.DataFrame, calibration: dict) -> str:
+    """The validation table in words: per goal how many held-back scenes meet it and which miss,
+    and the training scenes' own errors."""
+    params, fitted, measured = calibration["params"], calibration["fitted"], calibration["frozen_from_measurement"]
+    lines = [_wrap(f"With the chosen form (`{calibration['form']}`: {_values(params, fitted)} fitted; "
+                   f"{_values(params, measured)} frozen from the rheology layers), judged on the worse species' ycom "
+                   "error (of the layer height):"), ""]
+    held = table[table["role"] == "held_back"].assign(goal=lambda t: t["goal"].fillna(""))
+    for goal, rows in sorted(held.groupby("goal"), key=lambda item: item[1]["size_ratio"].min()):
+        label = f"goal `{goal}`" if goal else "no goal, reported as is"
+        text = f"**Held back, {label}** (r = {_range(rows['size_ratio'], 'g')}): "
+        if goal:
+            met = rows["goal_met"].map(_true)
+            missed = rows[~met].sort_values("ycom_error")
+            text += f"{in_words(int(met.sum()))} of the {in_words(len(rows))} scenes meet it"
+            if len(missed):
+                text += "; missed: " + ", ".join(f"`{row['scene']}` {row['ycom_error']:.3f} ({_worse_species(row)})"
+                                                 for _, row in missed.iterrows())
+        else:
+            text += ", ".join(f"`{row['scene']}` {row['ycom_error']:.3f}" for _, row in rows.iterrows())
+        lines.append(_wrap(f"- {text}.", "  "))
+    training = table[table["role"] == "training"]
+    lines.append(_wrap("- **Training scenes** (the fit saw them): " + ", ".join(
+        f"`{row['scene']}` {row['ycom_error']:.3f}" for _, row in training.iterrows()) + ".", "  "))
+    return "\n".join(lines)
+
+
+def noise_markdown(noise: pd.DataFrame, table: pd.DataFrame) -> str:
+    """The seed-to-seed DEM noise beside the window estimate, and the held-back errors at r <= 2
+    against it."""
+    measured = noise.dropna(subset=["dem_noise"])
+    sentences = []
+    for (reference, replica), rows in measured.groupby(["reference", "replica"]):
+        q = rows.set_index("quantity")
+        ratio = q["dem_noise"] / q["window_noise"]
+        bound = ("which is therefore only a lower bound" if ratio.min() > 1
+                 else "so the window estimate is not always the smaller")
+        sentences.append(
+            f"DEM noise, seed to seed (`{reference}` run again with another seed as `{replica}`; `dem_noise.csv`): "
+            f"ycom {q.at['ycom_L', 'dem_noise']:.2g} h (large) and {q.at['ycom_S', 'dem_noise']:.2g} h (small), f_L "
+            f"profile {q.at['f_L_profile', 'dem_noise']:.2g}, v_x profile {q.at['v_x_profile', 'dem_noise']:.2g}, "
+            f"v_avg {q.at['v_avg', 'dem_noise']:.2g}: {_range(ratio, '.1f')} times the window-to-window estimate "
+            f"(ycom {_range(q.loc[['ycom_L', 'ycom_S'], 'window_noise'], '.2g')} h, f_L "
+            f"{q.at['f_L_profile', 'window_noise']:.2g}), {bound}.")
+    held = table[(table["role"] == "held_back") & (table["size_ratio"] <= SMALL_R)]
+    f_L_ratio = held["f_L_profile_error"] / held["f_L_seed_noise"]
+    within = int((f_L_ratio <= F_L_NOISE_GOAL).sum())
+    verdict = ("missed everywhere" if within == 0 else "met everywhere" if within == len(held)
+               else f"met in {in_words(within)} of the {in_words(len(held))} scenes")
+    sentences.append(
+        f"Against it, the held-back ycom errors at r <= {SMALL_R:g} ({_range(held['ycom_error'], '.3f')} h, worse "
+        f"species) are {_range(held['ycom_error'] / held['ycom_seed_noise'], '.1f')} times the DEM noise; the f_L "
+        f"profile errors ({_range(held['f_L_profile_error'], '.3f')}) are {_range(f_L_ratio, '.1f')} times it, so "
+        f"the goal of {F_L_NOISE_GOAL:g} times the seed noise is {verdict} (see \"Too sharp at the free surface\" "
+        f"below). The seed noise was measured on {_count(measured['reference'].nunique(), 'mixture')} and is "
+        "applied to the others as an estimate.")
+    for _, row in table[table["role"] == "replica"].iterrows():
+        sentences.append(f"The model run on the DEM of `{row['scene']}`, with the constants fitted on the other "
+                         f"seed, has a ycom error of {row['ycom_error']:.2g} h.")
+    return _wrap(" ".join(sentences))
 
 
 def _constants(row) -> str:
@@ -83,33 +206,143 @@ def closure_markdown(forms: pd.DataFrame, study: pd.DataFrame) -> str:
             f"{_num(_worst(study, form, 'held_back', 'ycom_error', lambda r: r == 2.5))} | "
             f"{_num(_worst(study, form, 'held_back', 'ycom_error', lambda r: r == 3))} | "
             f"{_num(_worst(study, form, 'held_back', 'steady_ycom_error'))} | "
-            f"{'**yes**' if str(row['chosen']).lower() == 'true' else '-'} |")
-    return "\n".join([CLOSURE_START, *lines, CLOSURE_END])
+            f"{'**yes**' if _true(row['chosen']) else '-'} |")
+    return "\n".join(lines)
 
 
-def with_table(readme: str, block: str, start: str = START, end: str = END) -> str:
-    """The README text with one block replaced (error if its markers are missing)."""
-    if start not in readme or end not in readme:
-        raise ValueError(f"README.md has no markers {start!r} ... {end!r}")
-    head, rest = readme.split(start, 1)
+def _layers(angles: str) -> str:
+    degrees = [float(a) for a in str(angles).split()]
+    return f"{len(degrees)} ({min(degrees):g}..{max(degrees):g} deg)"
+
+
+def rheology_markdown(fit: pd.DataFrame, points: pd.DataFrame) -> str:
+    """Our DEM's rheology beside the published values, how many standard errors apart they are,
+    and how well each layer's shear stress meets its momentum balance."""
+    lines = ["| parameter | our DEM | published | layers | bulk bins |", "|---|---|---|---|---|"]
+    for _, row in fit.iterrows():
+        published = (f"{row['published']:.4g} ({row['published_source']})" if pd.notna(row["published"])
+                     else row["published_source"])
+        lines.append(f"| {LABELS.get(row['parameter'], row['parameter'])} | "
+                     f"{value_with_error(row['fitted'], row['std_error'])} | {published} | "
+                     f"{_layers(row['angles_deg'])} | {row['n_points']} |")
+    stated = fit[fit["published"].notna() & fit["published_source"].str.startswith("paper")]
+    apart = (stated["fitted"] - stated["published"]).abs() / stated["std_error"]
+    within = int((apart < 1).sum())
+    which = "every parameter the paper states" if within == len(stated) else \
+        f"{in_words(within)} of the {in_words(len(stated))} parameters the paper states"
+    balance = (points.groupby("angle_deg")["tau_balance_ratio"].mean() - 1).abs() * 100
+    lines += ["", _wrap(
+        f"Our DEM reproduces the published rheology within one standard error for {which} ("
+        + ", ".join(f"{name} {z:.2f}" for name, z in zip(stated["parameter"], apart))
+        + f" standard errors apart), and the shear stress of each layer meets its own momentum balance to "
+        f"{_range(balance, '.1f')} % (layer mean of |tau| against the weight above, `rheology_points.csv`).")]
+    return "\n".join(lines)
+
+
+def _g_runs(group: pd.DataFrame) -> list[str]:
+    """Consecutive f_L bins where DEM's g is below, on (within G_TOLERANCE) or above the paper's."""
+    runs = []
+    for _, row in group.sort_values("f_L_low").iterrows():
+        difference = row["g_dem_mean"] - row["g_paper"]
+        side = "below" if difference < -G_TOLERANCE else "above" if difference > G_TOLERANCE else "on"
+        if runs and runs[-1]["side"] == side:
+            runs[-1]["high"] = row["f_L_high"]
+            runs[-1]["sizes"].append(abs(difference))
+        else:
+            runs.append({"side": side, "low": row["f_L_low"], "high": row["f_L_high"], "sizes": [abs(difference)]})
+    return [run["side"] + ("" if run["side"] == "on" else f" by {_range(run['sizes'], '.3f')}")
+            + f" at f_L {run['low']:g} to {run['high']:g}" for run in runs]
+
+
+def solids_fraction_markdown(check: pd.DataFrame) -> str:
+    """Where DEM's g(f_L) lies against the paper's, by size ratio."""
+    parts = []
+    for ratio, group in check.groupby("size_ratio"):
+        scenes = _count(int(group["scenes"].max()), "scene")
+        if group["g_paper"].isna().all():
+            parts.append(f"r = {ratio:g} ({scenes}; the paper gives no g there): within "
+                         f"{(group['g_dem_mean'] - 1).abs().max():.3f} of 1.")
+        else:
+            parts.append(f"r = {ratio:g} ({scenes}): " + ", ".join(_g_runs(group)) + ".")
+    return _wrap(
+        "- **Solids fraction law** (`results/validation/solids_fraction_check.csv`, `.png`): DEM's g = phi / "
+        "(phi_max - beta I) in bulk bins late in each mixture run, by f_L bin, against the paper's g(f_L) "
+        f"(below it, on it within {G_TOLERANCE:g}, or above it). " + " ".join(parts)
+        + " The effect on the model's flow is a few per cent of phi.", "  ")
+
+
+def default_closures_markdown(closure_set: dict) -> str:
+    """What the default closure set holds: measured and fitted values, by name and number."""
+    params, fitted, measured = closure_set["params"], closure_set["fitted"], closure_set["frozen_from_measurement"]
+    return _wrap(
+        f"The model runs on the default `calibrated` closure set, `continuum/closure_sets/calibrated.yaml` with its "
+        f"provenance: {_and(measured)} measured on our validation campaign's own DEM ({_values(params, measured)}), "
+        f"and the segregation form the campaign chose by cross-validation, `{closure_set['form']}`, with "
+        f"{_and(fitted)} fitted on its training scenes ({_values(params, fitted)}). `closures:` in a scene selects "
+        f"another set, e.g. `paper` for the paper's values with the placeholders for {_and(params)} "
+        "([continuum/README.md](continuum/README.md#parameters-parameterspy-closure-sets-then-params-on-top)).")
+
+
+def measured_values_markdown(closure_set: dict, fit: pd.DataFrame) -> str:
+    """docs/model.md: the values the default closure set replaces, and our DEM's rheology as a check."""
+    params, fitted, measured = closure_set["params"], closure_set["fitted"], closure_set["frozen_from_measurement"]
+    checks = fit[~fit["parameter"].isin(list(params))]
+    return _wrap(
+        f"Measured here: the default `calibrated` closure set (`continuum/closure_sets/calibrated.yaml`, written by "
+        f"the validation campaign) replaces the placeholders with {_values(params, measured)} measured on our DEM "
+        f"and, for the segregation form `{closure_set['form']}`, {_values(params, fitted)} fitted on the training "
+        f"scenes ({', '.join(f'`{scene}`' for scene in closure_set['training'])}). Our DEM's rheology, a check "
+        "the model does not use (it keeps the paper's values; `results/validation/rheology_fit.csv`): "
+        + ", ".join(f"{row['parameter']} {value_with_error(row['fitted'], row['std_error'])}"
+                    for _, row in checks.iterrows()) + ".")
+
+
+def _yaml(path: Path) -> dict:
+    return yaml.safe_load(path.read_text())
+
+
+# file: {block: what writes it, from the committed results}
+BLOCKS = {
+    "README.md": {
+        "default-closures": lambda: default_closures_markdown(_yaml(CLOSURE_SET)),
+        "rheology-table": lambda: rheology_markdown(pd.read_csv(RHEOLOGY_TABLE), pd.read_csv(RHEOLOGY_POINTS)),
+        "closure-study": lambda: closure_markdown(pd.read_csv(FORMS_TABLE), pd.read_csv(STUDY_TABLE)),
+        "validation-table": lambda: validation_markdown(pd.read_csv(TABLE)),
+        "validation-summary": lambda: validation_summary_markdown(pd.read_csv(TABLE), _yaml(CALIBRATION)),
+        "dem-noise": lambda: noise_markdown(pd.read_csv(NOISE_TABLE), pd.read_csv(TABLE)),
+        "solids-fraction": lambda: solids_fraction_markdown(pd.read_csv(SOLIDS_TABLE)),
+    },
+    "docs/model.md": {
+        "measured-values": lambda: measured_values_markdown(_yaml(CLOSURE_SET), pd.read_csv(RHEOLOGY_TABLE)),
+    },
+}
+
+
+def with_block(text: str, name: str, body: str) -> str:
+    """The text with one block replaced (error if its markers are missing)."""
+    start, end = markers(name)
+    if start not in text or end not in text:
+        raise ValueError(f"no markers {start!r} ... {end!r}")
+    head, rest = text.split(start, 1)
     _, tail = rest.split(end, 1)
-    return head + block + tail
+    return f"{head}{start}\n{body}\n{end}{tail}"
 
 
-def readme_with_tables(readme: str) -> str:
-    """The README with both blocks rewritten from the committed tables."""
-    text = with_table(readme, validation_markdown(pd.read_csv(TABLE)))
-    return with_table(text, closure_markdown(pd.read_csv(FORMS_TABLE), pd.read_csv(STUDY_TABLE)),
-                      CLOSURE_START, CLOSURE_END)
+def with_blocks(relative: str, text: str) -> str:
+    """A page's text with every block of it rewritten from the committed results."""
+    for name, write in BLOCKS[relative].items():
+        text = with_block(text, name, write())
+    return text
 
 
-def main(argv: list[str]) -> int:
-    readme = Path(argv[0]) if argv else ROOT / "README.md"
-    readme.write_text(readme_with_tables(readme.read_text()))
-    print(f"wrote the tables of {TABLE.relative_to(ROOT)}, {FORMS_TABLE.relative_to(ROOT)} and "
-          f"{STUDY_TABLE.relative_to(ROOT)} into {readme}")
+def main() -> int:
+    for relative in BLOCKS:
+        path = ROOT / relative
+        path.write_text(with_blocks(relative, path.read_text()))
+        print(f"wrote {', '.join(BLOCKS[relative])} into {relative} from {VALIDATION.relative_to(ROOT)}/ "
+              f"and {CLOSURE_SET.relative_to(ROOT)}")
     return 0
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    sys.exit(main())

@@ -1,16 +1,271 @@
-"""The README's validation table is what the committed validation table gives."""
-import pandas as pd
+"""The result numbers of README.md and docs/model.md are what the committed results give: the
+generated blocks are rewritten and compared, and each number quoted in the prose around them is
+computed again from the committed tables (CLAIMS)."""
+import json
+import math
+from functools import cache
+from types import SimpleNamespace
 
-from chute_workflow.tables import END, START, closure_markdown, readme_with_tables, validation_markdown
+import pandas as pd
+import pytest
+import yaml
+
+from chute_core.steady import DRIFT_TOLERANCE
+from chute_workflow import tables
+from chute_workflow.tables import (BLOCKS, closure_markdown, in_words, markers, noise_markdown, rheology_markdown,
+                                   solids_fraction_markdown, validation_markdown, value_with_error, with_blocks)
+from continuum.dilatancy import g_of_f
 from tests.helpers import REPO
 
-
-def test_readme_tables_match_the_committed_results():
-    readme = (REPO / "README.md").read_text()
-    assert readme == readme_with_tables(readme), "stale: run `python -m chute_workflow.tables` and commit README.md"
+THICK = ("r2.5-lnb-f0.50-reduced", "r2.5-lnb-f0.75-reduced", "r3-lnb-f0.50-reduced", "r3-lnb-f0.75-reduced")
+ORDINALS = ("first", "second", "third", "fourth", "fifth", "sixth")
 
 
-def test_the_table_says_missed_where_a_held_back_scene_misses():
+@cache
+def committed() -> SimpleNamespace:
+    return SimpleNamespace(
+        table=pd.read_csv(tables.TABLE).set_index("scene", drop=False), forms=pd.read_csv(tables.FORMS_TABLE),
+        study=pd.read_csv(tables.STUDY_TABLE), fit=pd.read_csv(tables.RHEOLOGY_TABLE).set_index("parameter"),
+        points=pd.read_csv(tables.RHEOLOGY_POINTS), noise=pd.read_csv(tables.NOISE_TABLE),
+        diffusivity=pd.read_csv(tables.VALIDATION / "mixture_diffusivity.csv").set_index("size_ratio"),
+        calibration=yaml.safe_load(tables.CALIBRATION.read_text()))
+
+
+def scene(name: str) -> dict:
+    return yaml.safe_load(next((REPO / "workflow/scenes").rglob(f"{name}.yaml")).read_text())
+
+
+def study(form: str, scene_name: str, column: str = "ycom_error") -> float:
+    rows = committed().study
+    return float(rows[(rows["form"] == form) & (rows["scene"] == scene_name)][column].iloc[0])
+
+
+def form(name: str) -> pd.Series:
+    forms = committed().forms
+    return forms[forms["form"] == name].iloc[0]
+
+
+def chosen() -> pd.Series:
+    forms = committed().forms
+    return forms[forms["chosen"].astype(str).str.lower() == "true"].iloc[0]
+
+
+def held_back(r_max=math.inf, r_min=0.0) -> pd.DataFrame:
+    table = committed().table
+    return table[(table["role"] == "held_back") & table["size_ratio"].between(r_min, r_max)]
+
+
+def compared(r_max=math.inf, r_min=0.0) -> pd.DataFrame:
+    """Training and held-back scenes (not the replica, not the monodisperse checks)."""
+    table = committed().table
+    return table[table["role"].isin(["training", "held_back"]) & table["size_ratio"].between(r_min, r_max)]
+
+
+def span(values, fmt) -> str:
+    return tables._range(list(values), fmt)
+
+
+def ranked_on(scene_name: str) -> list:
+    """The forms from best to worst on one scene's ycom error."""
+    return sorted(committed().forms["form"], key=lambda name: study(name, scene_name))
+
+
+def by_cv() -> list:
+    return list(committed().forms.sort_values("cv_score")["form"])
+
+
+def cv(name: str) -> float:
+    return float(form(name)["cv_score"])
+
+
+def b_of(r) -> str:
+    row = committed().diffusivity.loc[r]
+    return value_with_error(row["b"], row["b_std_error"])
+
+
+def b_agrees(r) -> bool:
+    """Within two combined standard errors of the monodisperse b."""
+    row = committed().diffusivity.loc[r]
+    return abs(row["b"] - row["b_monodisperse"]) <= 2 * math.hypot(row["b_std_error"], row["b_monodisperse_std_error"])
+
+
+def is_true(values: pd.Series) -> pd.Series:
+    return values.astype(str).str.lower() == "true"
+
+
+def steady_runs() -> pd.DataFrame:
+    """The thin mixtures run for their steady state (issue 9)."""
+    table = compared()
+    return table[table["scene"].str.startswith("steady-")]
+
+
+def cv_lead(c):
+    first, second = by_cv()[:2]
+    return first, f"{(cv(second) / cv(first) - 1) * 100:.1f}", second
+
+
+def rank_at_r2(c):
+    ranked = ranked_on("r2-lnb-f0.50-reduced")
+    return (ORDINALS[ranked.index(chosen()["form"])], in_words(len(ranked)),
+            f"{study(chosen()['form'], 'r2-lnb-f0.50-reduced'):.3f}", ranked[0], f"{study(ranked[0], 'r2-lnb-f0.50-reduced'):.3f}")
+
+
+def best_worst_case(c):
+    rows = c.study[(c.study["role"] == "held_back") & (c.study["size_ratio"] <= tables.SMALL_R)]
+    worst = rows.groupby("form")["ycom_error"].max()
+    meeting = int((worst <= 0.03).sum())
+    return ("No" if meeting == 0 else in_words(meeting).capitalize()), f"{worst.min():.3f}", worst.idxmin()
+
+
+def thin_steady_states(c):
+    name = chosen()["form"]
+    better = all(study(name, s) < study("paper", s) for s in ("steady-r2.5-mixed-f0.50-h16", "steady-r3-mixed-f0.50-h16"))
+    return ("meets" if study(name, "r3-lnb-f0.25-reduced") <= 0.05 else "misses", "improve" if better else "do not all improve",
+            f"{study(name, 'steady-r2.5-mixed-f0.50-h16'):.3f}", f"{study('paper', 'steady-r2.5-mixed-f0.50-h16'):.3f}")
+
+
+def thick_transients(c):
+    rows = c.table.loc[list(THICK)]
+    return span(rows["ycom_error"], ".2f"), "small" if (rows["ycom_S_error"] > rows["ycom_L_error"]).all() else "either"
+
+
+def thick_one_way(c):
+    rows = c.table.loc[list(THICK)]
+    verdict = "no better" if (rows["oneway_ycom_error"] >= rows["ycom_error"]).all() else "better in places"
+    return (verdict, *(f"{value:.2f}" for value in rows["oneway_ycom_error"]))
+
+
+def one_way_at_small_r(c):
+    rows = compared(1.5)
+    return (in_words(int((rows["oneway_ycom_error"] < rows["ycom_error"]).sum())), in_words(len(rows)),
+            span(rows["v_x_profile_error"] * 100, ".0f"), f"{rows['v_x_seed_noise'].max() * 100:.1f}")
+
+
+def two_way_at_large_r(c):
+    rows = compared(r_min=2)
+    return in_words(int((rows["ycom_error"] < rows["oneway_ycom_error"]).sum())), in_words(len(rows))
+
+
+def surface_bounded_f_L(c):
+    means = c.study[c.study["size_ratio"] <= 2.5].groupby("form")["f_L_profile_error"].mean()
+    return ("smallest" if means.idxmin() == "surface_bounded" else "not the smallest", in_words(len(means)),
+            f"{means['surface_bounded']:.3f}", f"{means[chosen()['form']]:.3f}",
+            "worst" if by_cv()[-1] == "surface_bounded" else "not worst")
+
+
+def steady_paper_scenes(c):
+    rows = compared()
+    rows = rows[rows["scene"].str.endswith("-reduced") & is_true(rows["steady"])]
+    return ("only " + scene(rows.index[0])["initial"].upper() if len(rows) == 1 else f"{in_words(len(rows))} scenes",)
+
+
+def thin_mixtures(c):
+    rows = steady_runs()
+    scenes = [scene(name) for name in rows.index]
+    return (in_words(len(rows)).capitalize(), span([s["layer_height"] for s in scenes], "g"),
+            "/".join(sorted({f"{s['f_large']:g}" for s in scenes})), "/".join(sorted({s["initial"] for s in scenes})),
+            span(rows["t_end"], "g"))
+
+
+def steady_by_r(c):
+    rows = steady_runs()
+    return tuple(tables._and([f"{r:g}" for r in sorted(rows[is_true(rows["steady"]) == flag]["size_ratio"])])
+                 for flag in (True, False))
+
+
+def mixture_b(c):
+    monodisperse = c.fit.at["b", "fitted"]
+    falls = not (b_agrees(2.5) or b_agrees(3)) and (c.diffusivity.loc[[2.5, 3], "b"] < monodisperse).all()
+    return (b_of(1.5), b_of(2), value_with_error(monodisperse, c.fit.at["b", "std_error"]),
+            "holds" if b_agrees(1.5) and b_agrees(2) else "does not hold everywhere",
+            "falls" if falls else "does not fall clearly", b_of(2.5), b_of(3))
+
+
+def training_f_large(c):
+    return "/".join(sorted({f"{scene(name)['f_large']:g}" for name in c.calibration["training"]}))
+
+
+def g_at_r125(c):
+    params = scene("r1.25-lnb-f0.50-reduced")["params"]
+    return (f"{g_of_f(0.5, params['a0'], params['a1']):.3f}",)
+
+
+# Each phrase the README states, with {} where a number (or a word that depends on one) stands,
+# and how the committed results give it. A phrase missing from the README fails the test.
+CLAIMS = [
+    ("a from the binned sigma_yy ({}) is {} a from the overburden weight ({}, the `check` column",
+     lambda c: (f"{c.fit.at['a', 'fitted']:.3f}", "well above" if c.fit.at["a", "fitted"] > 2 * c.fit.at["a", "check"]
+                else "not well above", f"{c.fit.at['a', 'check']:.3f}")),
+    ("the binned sigma_yy exceeds the overburden weight by about {} % (layer means",
+     lambda c: (span((c.points.groupby("angle_deg")["sigma_yy_balance_ratio"].mean().dropna() - 1) * 100, ".0f"),)),
+    ("Each form fitted on the {} training scenes", lambda c: (in_words(len(c.calibration["training"])),)),
+    ("`{}` (S = 1 + k f_L) won the cross-validation by {} % over `{}`", cv_lead),
+    ("Its k lands at {}, close to the bound -1", lambda c: (f"{chosen()['k']:.2f}",)),
+    ("`size_ratio` finds q = {} with a small jackknife spread", lambda c: (f"{form('size_ratio')['q']:.2f}",)),
+    ("All {} training scenes have f_L^T = {}, so", lambda c: (in_words(len(c.calibration["training"])), training_f_large(c))),
+    ("misses r = 1.5 LNB at f_L^T 0.25 badly ({} of h, against {} for the paper form refitted on the same scenes, "
+     "and {} for `size_ratio`)",
+     lambda c: tuple(f"{study(name, 'r1.5-lnb-f0.25-reduced'):.3f}" for name in (chosen()["form"], "paper", "size_ratio"))),
+    ("at r = 2 LNB it is the {} best of the {} ({}, after `{}` with {})", rank_at_r2),
+    ("{} form meets 0.03 on every held-back mixture at r <= 2 (the best worst case is {}, `{}`)", best_worst_case),
+    ("stay {} of h off with every form", lambda c: (span(c.study[c.study["scene"].isin(THICK)]["ycom_error"], ".2f"),)),
+    ("the chosen form {} 0.05); the thin steady states at those r {} with it ({} at r = 2.5 with the chosen form, "
+     "against {} for the paper form)", thin_steady_states),
+    ("`packing_drag` fits n_phi = {} (no gain: phi varies little in the bulk) and cross-validates {} than the paper "
+     "form, as `surface_bounded` does (the {} of the {})",
+     lambda c: (f"{round(form('packing_drag')['n_phi'], 2):g}", "worse" if cv("packing_drag") > cv("paper") else "better",
+                "worst" if by_cv()[-1] == "surface_bounded" else "not worst", in_words(len(c.forms)))),
+    ("`asymmetric+size_ratio` cross-validates {} the paper form and `asymmetric`, with k at its upper bound {} and c = {}",
+     lambda c: ("between" if cv("asymmetric") < cv("asymmetric+size_ratio") < cv("paper") else "not between",
+                f"{form('asymmetric+size_ratio')['k']:.2g}", f"{form('asymmetric+size_ratio')['c']:.2g}")),
+    ("r = 3 LNB at f_L^T 0.25 {} its goal with the chosen form",
+     lambda c: ("meets" if is_true(c.table["goal_met"])["r3-lnb-f0.25-reduced"] else "misses",)),
+    ("(the paper form gives {} there, `size_ratio` {})",
+     lambda c: tuple(f"{study(name, 'r3-lnb-f0.25-reduced'):.3f}" for name in ("paper", "size_ratio"))),
+    ("r = 2.5 LNB at f_L^T 0.5, also archived after the choice, is {} against {} for the paper form",
+     lambda c: (f"{c.table.at['r2.5-lnb-f0.50-reduced', 'ycom_error']:.3f}", f"{study('paper', 'r2.5-lnb-f0.50-reduced'):.3f}")),
+    ("interpolated by us between r = 1 (g = 1) and the paper's r = 1.5, {} at f_L 0.5", g_at_r125),
+    ("the thick LNB transients at r = 2.5 and 3 with f_L^T 0.5 and 0.75 are {} of h off, {} species", thick_transients),
+    ("does {} ({} and {} at r = 2.5, {} and {} at r = 3, f_L^T 0.5 and 0.75)", thick_one_way),
+    ("closer to DEM than the two-way model in {} of the {} scenes at r <= 1.5 (training and held back), because the "
+     "two-way model's velocity is off by {} % of the surface velocity (v_x profile error, against a seed noise of {} %)",
+     one_way_at_small_r),
+    ("At r >= 2 the two-way model is the closer one in {} of the {} scenes", two_way_at_large_r),
+    ("In the monodisperse checks the model's v_x profile is {} % off",
+     lambda c: (span(c.table[c.table["role"] == "check"]["v_x_profile_error"] * 100, ".0f"),)),
+    ("This is part of the f_L profile error ({} at r <= 2, against a DEM seed noise of {})",
+     lambda c: (span(held_back(tables.SMALL_R)["f_L_profile_error"], ".2f"), f"{held_back()['f_L_seed_noise'].max():.2f}")),
+    ("has the {} mean f_L profile error of the {} over the mixtures at r <= 2.5 in `closure_study.csv` ({}, against {} "
+     "for the chosen form) but cross-validated {} on ycom", surface_bounded_f_L),
+    ("by the stated criterion (the `steady` column); {} has reached its steady state", steady_paper_scenes),
+    ("{} thin mixtures ({} d, f_L^T {}, {} start, t_end {}) were run for the steady state", thin_mixtures),
+    ("r = {} are steady by the criterion, r = {} not quite", steady_by_r),
+    ("by more than the criterion's {} h; {} large spheres in the box",
+     lambda c: (f"{DRIFT_TOLERANCE:g}", json.loads((tables.VALIDATION / "dem/steady-r2.5-mixed-f0.50-h16/run.json")
+                                                   .read_text())["n_large"])),
+    ("b = {} at r = 1.5 and {} at r = 2, against {} on the monodisperse layers: the closure {} there. It {} to {} at "
+     "r = 2.5 and {} at r = 3", mixture_b),
+]
+
+
+def flat(text: str) -> str:
+    return " ".join(text.split())
+
+
+@pytest.mark.parametrize("relative", sorted(BLOCKS))
+def test_generated_blocks_match_the_committed_results(relative):
+    text = (REPO / relative).read_text()
+    assert text == with_blocks(relative, text), f"stale: run `python -m chute_workflow.tables` and commit {relative}"
+
+
+@pytest.mark.parametrize("phrase, compute", CLAIMS, ids=[phrase[:40] for phrase, _ in CLAIMS])
+def test_the_readme_prose_quotes_the_committed_results(phrase, compute):
+    expected = phrase.format(*compute(committed()))
+    assert flat(expected) in flat((REPO / "README.md").read_text()), (
+        f"README.md should say {expected!r} (from the committed results): reread that sentence and correct it")
+
+
+def test_the_validation_and_closure_tables():
     table = pd.DataFrame([dict(scene="a", role="held_back", size_ratio=2.0, ycom_L_error=0.02, ycom_S_error=0.04,
                                oneway_ycom_error=0.05, f_L_profile_error=0.1, v_x_profile_error=0.1,
                                goal="ycom_error <= 0.03", goal_met=False, t_end=1000.0, steady=False,
@@ -19,21 +274,57 @@ def test_the_table_says_missed_where_a_held_back_scene_misses():
                                oneway_ycom_error=0.2, f_L_profile_error=0.2, v_x_profile_error=0.2, goal=None,
                                goal_met=None, t_end=1000.0, steady=True, dem_cpu_s=100.0, continuum_wall_s=1.0)])
     block = validation_markdown(table)
-    assert block.startswith(START) and block.endswith(END)
     assert "| a | held_back | 2 | 0.020 / 0.040 | 0.050 |" in block and "**missed**" in block
     assert "| b | held_back | 3 |" in block and "reported as is" in block and "| yes |" in block
-
-
-def test_the_closure_table_reports_worst_errors_by_size_ratio_and_marks_the_chosen_form():
     forms = pd.DataFrame([dict(form="paper", fitted="c", c=1.0, c_std_jackknife=0.1, cv_score=0.05, chosen=False),
                           dict(form="size_ratio", fitted="c q", c=1.5, q=0.8, c_std_jackknife=0.2,
                                q_std_jackknife=0.05, cv_score=0.02, chosen=True)])
     rows = []
-    for form, offset in (("paper", 0.0), ("size_ratio", -0.01)):
-        rows += [dict(form=form, scene="t", role="training", size_ratio=1.5, ycom_error=0.02 + offset, steady_ycom_error=None),
-                 dict(form=form, scene="a", role="held_back", size_ratio=2.0, ycom_error=0.03 + offset, steady_ycom_error=0.04),
-                 dict(form=form, scene="b", role="held_back", size_ratio=1.5, ycom_error=0.01, steady_ycom_error=None),
-                 dict(form=form, scene="c", role="held_back", size_ratio=3.0, ycom_error=0.2 + offset, steady_ycom_error=None)]
+    for name, offset in (("paper", 0.0), ("size_ratio", -0.01)):
+        rows += [dict(form=name, scene="t", role="training", size_ratio=1.5, ycom_error=0.02 + offset, steady_ycom_error=None),
+                 dict(form=name, scene="a", role="held_back", size_ratio=2.0, ycom_error=0.03 + offset, steady_ycom_error=0.04),
+                 dict(form=name, scene="b", role="held_back", size_ratio=1.5, ycom_error=0.01, steady_ycom_error=None),
+                 dict(form=name, scene="c", role="held_back", size_ratio=3.0, ycom_error=0.2 + offset, steady_ycom_error=None)]
     block = closure_markdown(forms, pd.DataFrame(rows))
     assert "| paper | c = 1 ± 0.1 | 0.050 | 0.020 | 0.030 | - | 0.200 | 0.040 | - |" in block
     assert "| size_ratio | c = 1.5 ± 0.2, q = 0.8 ± 0.05 | 0.020 | 0.010 | 0.020 | - | 0.190 | 0.040 | **yes** |" in block
+
+
+def test_the_rheology_sentence_says_which_parameters_are_within_one_standard_error():
+    fit = pd.DataFrame([dict(parameter="mu_s", fitted=0.365, std_error=0.01, published=0.36, published_source="paper SM1",
+                             n_points=10, angles_deg="21 22"),
+                        dict(parameter="beta", fitted=0.2, std_error=0.01, published=0.16, published_source="paper SM1",
+                             n_points=10, angles_deg="21 22"),
+                        dict(parameter="b", fitted=0.05, std_error=0.001, published=0.04, published_source="literature",
+                             n_points=5, angles_deg="22")])
+    points = pd.DataFrame(dict(angle_deg=[21, 22], tau_balance_ratio=[1.01, 0.97]))
+    text = rheology_markdown(fit, points)
+    assert "| mu_s | 0.365 ± 0.010 | 0.36 (paper SM1) | 2 (21..22 deg) | 10 |" in text
+    assert "for one of the two parameters the paper states (mu_s 0.50, beta 4.00 standard errors" in flat(text)
+    assert "momentum balance to 1.0 to 3.0 %" in flat(text)
+
+
+def test_the_noise_verdict_follows_the_f_L_errors():
+    noise = pd.DataFrame([dict(reference="t", replica="t2", quantity=q, dem_noise=0.01, window_noise=0.005)
+                          for q in ("ycom_L", "ycom_S", "f_L_profile", "v_x_profile", "v_avg")])
+    table = pd.DataFrame([dict(scene=s, role="held_back", size_ratio=1.5, ycom_error=0.02, ycom_seed_noise=0.01,
+                               f_L_profile_error=e, f_L_seed_noise=0.1) for s, e in (("a", 0.12), ("b", 0.2))])
+    text = flat(noise_markdown(noise, table))
+    assert "2.0 times the window-to-window estimate" in text and "only a lower bound" in text
+    assert "the goal of 1.5 times the seed noise is met in one of the two scenes" in text
+
+
+def test_the_solids_fraction_bullet_groups_neighbouring_bins_by_side():
+    check = pd.DataFrame([dict(size_ratio=2.0, f_L_low=low, f_L_high=low + 0.1, g_dem_mean=1.0 + d, g_paper=1.0, scenes=2)
+                          for low, d in ((0.0, -0.02), (0.1, -0.01), (0.2, 0.001), (0.3, 0.03))]
+                         + [dict(size_ratio=1.25, f_L_low=0.0, f_L_high=0.1, g_dem_mean=1.004, g_paper=math.nan, scenes=1)])
+    text = flat(solids_fraction_markdown(check))
+    assert "r = 1.25 (one scene; the paper gives no g there): within 0.004 of 1." in text
+    assert "r = 2 (two scenes): below by 0.010 to 0.020 at f_L 0 to 0.2, on at f_L 0.2 to 0.3, above by 0.030 at f_L 0.3 to 0.4." in text
+
+
+def test_a_block_without_its_markers_is_an_error():
+    with pytest.raises(ValueError, match="validation-summary"):
+        tables.with_block("no markers here", "validation-summary", "body")
+    start, end = markers("x")
+    assert tables.with_block(f"a\n{start}\nold\n{end}\nb", "x", "new") == f"a\n{start}\nnew\n{end}\nb"
