@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import difflib
 import math
+import re
 from dataclasses import dataclass
 from typing import Any, Mapping
 
@@ -229,14 +230,18 @@ def _fail(scene_name: str, path: str, message: str) -> SceneError:
     return SceneError(f"scene '{scene_name}': field '{path}' {message}")
 
 
+def did_you_mean(key: Any, names, prefix: str = "") -> str:
+    """'; did you mean 'PREFIXNAME'?' with the name nearest to a mistyped key, or '' if none is near."""
+    close = difflib.get_close_matches(str(key), [str(n) for n in names], n=1, cutoff=0.6)
+    return f"; did you mean '{prefix}{close[0]}'?" if close else ""
+
+
 def suggestion(key: str, section: str) -> str:
-    """' (did you mean ...?)' for a mistyped key: the nearest name of the same section, or the
+    """'; did you mean ...?' for a mistyped key: the nearest name of the same section, or the
     section where a field of exactly that name lives."""
-    names = list(section_fields(section))
-    close = difflib.get_close_matches(str(key), names, n=1, cutoff=0.6)
-    if close:
-        prefix = f"{section}." if section else ""
-        return f"; did you mean '{prefix}{close[0]}'?"
+    nearest = did_you_mean(key, section_fields(section), f"{section}." if section else "")
+    if nearest:
+        return nearest
     elsewhere = [f.path for f in FIELDS if f.name == key and f.section != section]
     if elsewhere:
         return f"; it belongs in a section: did you mean '{elsewhere[0]}'?"
@@ -258,9 +263,7 @@ def check_value(field: Field, value: Any, scene_name: str) -> Any:
         return value
     if field.kind == "choice":
         if value not in field.choices:
-            close = difflib.get_close_matches(str(value), field.choices, n=1)
-            hint = f"; did you mean {close[0]!r}?" if close else ""
-            raise bad(f"= {value!r} is not known{hint}")
+            raise bad(f"= {value!r} is not known{did_you_mean(value, field.choices)}")
         return value
     if field.kind == "mapping":
         if value is None:
@@ -278,12 +281,32 @@ def check_value(field: Field, value: Any, scene_name: str) -> Any:
     if field.kind in ("number", "integer"):
         if field.kind == "integer":
             if isinstance(value, bool) or not isinstance(value, int):
-                raise bad(f"must be an integer, got {value!r}")
+                raise bad(f"must be an integer, got {value!r}{number_text_hint(value, integer=True)}")
         elif isinstance(value, bool) or not isinstance(value, (int, float)):
-            raise bad(f"must be a number, got {value!r}")
+            raise bad(f"must be a number, got {value!r}{number_text_hint(value)}")
         _check_bounds(field, value, bad)
         return value
     return value  # initial: its own parser (chute_core.scene)
+
+
+# What YAML 1.1 (PyYAML) leaves a string although it reads as a number: an exponent without a
+# '.' in the mantissa or without a sign (1e6, 2.5e3).
+_EXPONENT_TEXT = re.compile(r"^[-+]?(\d+\.?\d*|\.\d+)[eE][-+]?\d+$")
+
+
+def number_text_hint(value: Any, integer: bool = False) -> str:
+    """'; YAML reads 1e6 as text: write ...' for a number that YAML left a string, else ''."""
+    if not isinstance(value, str) or not _EXPONENT_TEXT.match(value.strip()):
+        return ""
+    number = float(value)
+    plain = str(int(number)) if number.is_integer() and abs(number) < 1e16 else repr(number)
+    plain = plain if "e" not in plain else ""  # repr's 1e+20 is text to YAML too
+    if integer:
+        return f"; YAML reads {value} as text: write {plain}" if number.is_integer() and plain else ""
+    mantissa, exponent = re.split("[eE]", value.strip())
+    mantissa += "" if "." in mantissa else ".0"
+    exponent = exponent if exponent[0] in "+-" else "+" + exponent
+    return f"; YAML reads {value} as text: write {mantissa}e{exponent}" + (f" or {plain}" if plain else "")
 
 
 def _check_bounds(field: Field, value: float, bad) -> None:

@@ -16,10 +16,12 @@ from pathlib import Path
 from typing import Any, Mapping
 
 from .errors import SceneError
-from .fields import check_section, section_fields
+from .fields import check_section, did_you_mean, number_text_hint, section_fields
 from .yamlfile import load_yaml
 
 ARRANGEMENTS = ("lnb", "snb", "mixed")
+MAPPED_ARRANGEMENTS = ("sigmoid", "profile_csv")  # the arrangements given as {kind: ...}
+SIGMOID_KEYS = ("y0", "width", "f_bottom", "f_top")
 NAME_PATTERN = re.compile(r"^[A-Za-z0-9._-]+$")
 
 
@@ -75,9 +77,20 @@ def _fail(scene_name: str, field_name: str, message: str) -> SceneError:
     return SceneError(f"scene '{scene_name}': field '{field_name}' {message}")
 
 
+def scene_file_path(value: Any, base_dir: Path | None) -> Path:
+    """A file a scene names: as given where it exists (the working directory), else beside the
+    scene file."""
+    path = Path(str(value))
+    if not path.is_absolute() and base_dir is not None and not path.exists():
+        path = base_dir / path
+    return path
+
+
+INITIAL_ALLOWED = ("lnb | snb | mixed | a list or string of L/S layers, bottom first (e.g. [L, S, L, S] or "
+                   "LSLS) | {sigmoid: {y0, width, f_bottom, f_top}} | {profile_csv: PATH}")
+
+
 def _initial(value: Any, scene_name: str, base_dir: Path | None) -> Initial:
-    allowed = ("lnb | snb | mixed | a list or string of L/S layers, bottom first (e.g. [L, S, L, S] "
-               "or LSLS) | {sigmoid: {y0, width, f_bottom, f_top}} | {profile_csv: PATH}")
     if isinstance(value, str) and value.lower() in ARRANGEMENTS:
         return Initial(kind=value.lower())
     if isinstance(value, str) and value and set(value.upper()) <= {"L", "S"}:
@@ -86,31 +99,46 @@ def _initial(value: Any, scene_name: str, base_dir: Path | None) -> Initial:
         layers = tuple(str(v).upper() for v in value)
         if len(layers) < 2 or not set(layers) <= {"L", "S"}:
             raise _fail(scene_name, "initial", f"= {value!r}: a layer list needs two or more entries "
-                        f"of L or S (allowed: {allowed})")
+                        f"of L or S (allowed: {INITIAL_ALLOWED})")
         return Initial(kind="layers", layers=layers)
-    if isinstance(value, Mapping) and set(value) == {"sigmoid"}:
-        sig = value["sigmoid"]
-        keys = {"y0", "width", "f_bottom", "f_top"}
-        if not isinstance(sig, Mapping) or set(sig) != keys:
-            raise _fail(scene_name, "initial.sigmoid", f"needs exactly the keys {sorted(keys)}")
-        for k, v in sig.items():
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
-                raise _fail(scene_name, f"initial.sigmoid.{k}", f"must be a finite number, got {v!r}")
-        sig = {k: float(v) for k, v in sig.items()}
-        if not sig["width"] > 0:
-            raise _fail(scene_name, "initial.sigmoid.width", f"= {sig['width']} must be > 0")
-        for k in ("f_bottom", "f_top"):
-            if not 0.0 <= sig[k] <= 1.0:
-                raise _fail(scene_name, f"initial.sigmoid.{k}", f"= {sig[k]} must be in [0, 1]")
-        return Initial(kind="sigmoid", sigmoid=sig)
-    if isinstance(value, Mapping) and set(value) == {"profile_csv"}:
-        path = Path(str(value["profile_csv"]))
-        if not path.is_absolute() and base_dir is not None and not path.exists():
-            path = base_dir / path
-        if not path.is_file():
-            raise _fail(scene_name, "initial.profile_csv", f"= {str(path)!r}: no such file")
-        return Initial(kind="profile_csv", profile_csv=path)
-    raise _fail(scene_name, "initial", f"= {value!r} is not a known arrangement (allowed: {allowed})")
+    if isinstance(value, Mapping) and len(value) == 1:
+        kind, spec = next(iter(value.items()))
+        if kind == "sigmoid":
+            return Initial(kind="sigmoid", sigmoid=_sigmoid(spec, scene_name))
+        if kind == "profile_csv":
+            path = scene_file_path(spec, base_dir)
+            if not path.is_file():
+                raise _fail(scene_name, "initial.profile_csv", f"= {str(path)!r}: no such file")
+            return Initial(kind="profile_csv", profile_csv=path)
+        raise _fail(scene_name, f"initial.{kind}", "is not a known arrangement"
+                    f"{did_you_mean(kind, MAPPED_ARRANGEMENTS, 'initial.')} (allowed: {INITIAL_ALLOWED})")
+    nearest = did_you_mean(value, ARRANGEMENTS) if isinstance(value, str) else ""
+    raise _fail(scene_name, "initial", f"= {value!r} is not a known arrangement{nearest} (allowed: {INITIAL_ALLOWED})")
+
+
+def _sigmoid(spec: Any, scene_name: str) -> dict[str, float]:
+    """The four numbers of a sigmoid arrangement, each key known and each value in range."""
+    keys = ", ".join(SIGMOID_KEYS)
+    if not isinstance(spec, Mapping):
+        raise _fail(scene_name, "initial.sigmoid", f"must be a mapping with keys {keys}, got {spec!r}")
+    for key in spec:
+        if key not in SIGMOID_KEYS:
+            raise _fail(scene_name, f"initial.sigmoid.{key}", "is not a known key"
+                        f"{did_you_mean(key, SIGMOID_KEYS, 'initial.sigmoid.')} (keys: {keys})")
+    missing = [key for key in SIGMOID_KEYS if key not in spec]
+    if missing:
+        raise _fail(scene_name, "initial.sigmoid", f"misses {', '.join(missing)} (keys: {keys}: "
+                    "f_L(y) = f_bottom + (f_top - f_bottom) / (1 + exp(-(y - y0) / width)))")
+    for k, v in spec.items():
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+            raise _fail(scene_name, f"initial.sigmoid.{k}", f"must be a finite number, got {v!r}{number_text_hint(v)}")
+    sig = {k: float(v) for k, v in spec.items()}
+    if not sig["width"] > 0:
+        raise _fail(scene_name, "initial.sigmoid.width", f"= {sig['width']} must be > 0")
+    for k in ("f_bottom", "f_top"):
+        if not 0.0 <= sig[k] <= 1.0:
+            raise _fail(scene_name, f"initial.sigmoid.{k}", f"= {sig[k]} must be in [0, 1]")
+    return sig
 
 
 def _check_layers_hold_both_species(initial: Initial, f_large: float, size_ratio: float, name: str) -> None:
@@ -122,6 +150,19 @@ def _check_layers_hold_both_species(initial: Initial, f_large: float, size_ratio
             raise _fail(name, "initial", f"= {list(initial.layers)!r} has no {kind} layer, but f_large = "
                         f"{f_large:g} asks for {'large' if kind == 'L' else 'small'} spheres (allowed: a "
                         "layer list holding L and S wherever 0 < f_large < 1)")
+
+
+def _check_prescribed_velocity_exists(continuum: Mapping[str, Any], name: str, base_dir: Path | None) -> None:
+    """A one-way scene's velocity file must be there when the scene is read: the workflow writes
+    the file of its own one-way scenes before the scene, and no rule makes a file that a user's
+    scene names."""
+    if "prescribed_velocity" not in continuum:
+        return
+    path = scene_file_path(continuum["prescribed_velocity"], base_dir)
+    if not path.is_file():
+        raise _fail(name, "continuum.prescribed_velocity", f"= {str(path)!r}: no such file (allowed: an "
+                    "existing profiles.csv with columns t, y, v_x, relative to the working directory or "
+                    "the scene file)")
 
 
 def load_scene(source: str | Path | Mapping[str, Any]) -> Scene:
@@ -150,6 +191,7 @@ def load_scene(source: str | Path | Mapping[str, Any]) -> Scene:
     for key, spec in section_fields("").items():
         if spec.default == "required" and key not in values:
             raise _fail(name, key, f"is missing (allowed: {spec.allowed})")
+    _check_prescribed_velocity_exists(values.get("continuum") or {}, name, base_dir)
     t_end, output_every = float(values["t_end"]), float(values["output_every"])
     initial = _initial(raw["initial"], name, base_dir)
     _check_layers_hold_both_species(initial, float(values["f_large"]), float(values["size_ratio"]), name)

@@ -6,7 +6,8 @@ import dataclasses
 import pytest
 
 from chute_core.errors import SceneError
-from chute_core.fields import FIELDS, check_section, reference_markdown, schema_text, section_fields, suggestion
+from chute_core.fields import (FIELDS, check_section, did_you_mean, number_text_hint, reference_markdown, schema_text,
+                               section_fields, suggestion)
 from chute_core.yamlfile import load_yaml
 from continuum.parameters import KNOWN_NAMES, Parameters
 from continuum.solver import NUMERIC_KEYS
@@ -75,3 +76,27 @@ def test_a_yaml_syntax_error_names_the_file_and_line(tmp_path):
     with pytest.raises(SceneError, match=r"line \d+, column \d+: invalid YAML") as info:
         load_yaml(path)
     assert str(path) in str(info.value)
+
+
+@pytest.mark.parametrize("text, integer, hint", [
+    ("1e6", False, "write 1.0e+6 or 1000000"), ("2.5E3", False, "write 2.5e+3 or 2500"),
+    ("-2e-3", False, "write -2.0e-3 or -0.002"), ("1e20", False, "write 1.0e+20"),
+    ("1e6", True, "write 1000000"),
+])
+def test_a_number_yaml_leaves_as_text_gets_a_spelling_yaml_reads(text, integer, hint):
+    import yaml
+
+    message = number_text_hint(text, integer=integer)
+    assert message.endswith(hint) and message.startswith(f"; YAML reads {text} as text")
+    for spelling in message.split("write ")[1].split(" or "):
+        assert yaml.safe_load(f"x: {spelling}")["x"] == float(text)
+
+
+@pytest.mark.parametrize("value, integer", [("abc", False), ("12", False), (5, False), ("2.5e-3", True)])
+def test_no_spelling_hint_where_none_helps(value, integer):
+    assert number_text_hint(value, integer=integer) == ""
+
+
+def test_did_you_mean_names_the_nearest_or_nothing():
+    assert did_you_mean("widht", ("y0", "width"), "initial.sigmoid.") == "; did you mean 'initial.sigmoid.width'?"
+    assert did_you_mean("zzz", ("y0", "width")) == ""
