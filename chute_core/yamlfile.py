@@ -38,6 +38,12 @@ def load_yaml(path: str | Path) -> Any:
         text = path.read_text()
     except OSError as error:
         raise SceneError(f"file {str(path)!r} cannot be read: {error.strerror or error}") from None
+    return parse_yaml(text, str(path))
+
+
+def parse_yaml(text: str, source: str) -> Any:
+    """The YAML document of a text read from `source` (a file's name, for the message);
+    SceneError naming the source and line where it is not valid."""
     try:
         return yaml.load(text, Loader=_StrictLoader)  # noqa: S506 (a SafeLoader subclass)
     except yaml.YAMLError as error:
@@ -45,5 +51,5 @@ def load_yaml(path: str | Path) -> Any:
         where = f", line {mark.line + 1}, column {mark.column + 1}" if mark is not None else ""
         problem = getattr(error, "problem", None) or str(error)
         context = getattr(error, "context", None)
-        raise SceneError(f"file {str(path)!r}{where}: invalid YAML: {problem}"
+        raise SceneError(f"file {source!r}{where}: invalid YAML: {problem}"
                          + (f" ({context})" if context else "")) from None

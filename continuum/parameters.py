@@ -75,12 +75,11 @@ from importlib import resources
 from pathlib import Path
 from typing import Any, Mapping
 
-import yaml
-
 from .dilatancy import g_coefficients
 from .segregation_forms import DEFAULT_FORM, SegregationForm, check_parameters, form_named, neutral_values
 from chute_core.fields import check_section, static_default
-from chute_core.scene import Scene, SceneError
+from chute_core.scene import Scene, SceneError, scene_file_path
+from chute_core.yamlfile import parse_yaml
 
 
 @dataclass(frozen=True)
@@ -148,8 +147,9 @@ def _finite_number(value) -> bool:
 
 def read_calibration(text: str, name: str, source: str) -> ClosureSet:
     """A closure set from a calibration file's text (calibrate.py): ``params`` on the paper
-    set, which ``closures`` must name as the set the fit started from. Raises ValueError."""
-    data = yaml.safe_load(text)
+    set, which ``closures`` must name as the set the fit started from. Raises ValueError
+    (a SceneError with the line for a duplicate key or a YAML error)."""
+    data = parse_yaml(text, source)
     if not isinstance(data, Mapping) or not isinstance(data.get("params"), Mapping):
         raise ValueError(f"{source}: needs a mapping 'params' of closure values")
     if data.get("closures") != "paper":
@@ -181,9 +181,7 @@ def closure_set(choice: str, base_dir: Path | None = None) -> ClosureSet:
             raise ValueError(f"the packaged set continuum/{PACKAGED_CALIBRATION} is missing "
                              "(restore it from git, or rerun the validation campaign, which writes it)")
         return read_calibration(packaged.read_text(), "calibrated", f"continuum/{PACKAGED_CALIBRATION}")
-    path = Path(choice)
-    if not path.is_absolute() and base_dir is not None and not path.exists():
-        path = base_dir / path  # as initial.profile_csv: the working directory, else the scene's folder
+    path = scene_file_path(choice, base_dir)
     if not path.is_file():
         raise ValueError(f"is neither a closure set nor a calibration file (allowed: {ALLOWED_CLOSURES})")
     return read_calibration(path.read_text(), str(choice), str(choice))

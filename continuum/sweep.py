@@ -57,6 +57,7 @@ import numpy as np
 from chute_core.contract import write_run_json
 from chute_core.csv_text import csv_chunks
 from chute_core.scene import SceneError, load_scene
+from chute_core.yamlfile import load_yaml
 
 from .parameters import parameters_for
 from .solver import numerics_for, solve
@@ -76,12 +77,11 @@ def load_grid(path_or_mapping) -> dict[str, Any]:
     if isinstance(path_or_mapping, Mapping):
         grid, where = dict(path_or_mapping), "grid"
     else:
-        import yaml
         where = str(path_or_mapping)
         try:
-            grid = yaml.safe_load(Path(path_or_mapping).read_text())
-        except OSError as err:
-            raise GridError(f"{where}: cannot read the grid ({err})") from err
+            grid = load_yaml(path_or_mapping)  # duplicate keys refused, YAML errors with their line
+        except SceneError as err:
+            raise GridError(str(err)) from None
     if not isinstance(grid, dict):
         raise GridError(f"{where}: a grid is a mapping with keys {', '.join(GRID_KEYS)}")
     unknown = sorted(set(grid) - set(GRID_KEYS))
@@ -90,8 +90,9 @@ def load_grid(path_or_mapping) -> dict[str, Any]:
                         f"missing: {sorted(set(GRID_KEYS) - set(grid))})")
     if not isinstance(grid["name"], str) or not grid["name"]:
         raise GridError(f"{where}: field 'name' must be a non-empty string")
-    if not isinstance(grid["base"], dict) or "name" in grid["base"]:
-        raise GridError(f"{where}: field 'base' must be a scene mapping without 'name'")
+    if not isinstance(grid["base"], dict) or "name" in grid["base"] or "dem" in grid["base"]:
+        raise GridError(f"{where}: field 'base' must be a scene mapping without 'name' and 'dem' (the sweep "
+                        "runs the model only)")
     axes = grid["axes"]
     if not isinstance(axes, dict) or not axes:
         raise GridError(f"{where}: field 'axes' must map scene keys to lists of values")
@@ -131,6 +132,18 @@ def expand(grid: Mapping[str, Any]) -> list[tuple[dict[str, Any], dict[str, Any]
             raise GridError(f"grid '{grid['name']}' point {values}: {err}") from err
         out.append((values, scene))
     return out
+
+
+def check_grid(path_or_mapping) -> tuple[dict[str, Any], list[tuple[dict[str, Any], dict[str, Any]]]]:
+    """The grid and its points, every scene checked: what a sweep solves, refused as a whole
+    before the first scene (the workflow calls it when it loads a config's sweeps)."""
+    grid = load_grid(path_or_mapping)
+    try:
+        return grid, expand(grid)
+    except GridError as err:
+        if isinstance(path_or_mapping, Mapping):
+            raise
+        raise GridError(f"{path_or_mapping}: {err}") from None
 
 
 def segregation_time(times: np.ndarray, separation: np.ndarray, fraction: float = SEGREGATION_FRACTION) -> float:
@@ -178,8 +191,7 @@ def _one_thread() -> None:
 def run_sweep(grid_or_path, out_dir, cores: int | None = None, progress=None) -> dict[str, Any]:
     """Expand, check, solve every scene over ``cores`` worker processes, write DIR/summary.csv,
     DIR/maps/*.png and DIR/sweep.json; returns the sweep.json record."""
-    grid = load_grid(grid_or_path)
-    points = expand(grid)
+    grid, points = check_grid(grid_or_path)
     cores = max(1, int(cores or os.cpu_count() or 1))
     out = Path(out_dir)
     start = time.perf_counter()

@@ -10,7 +10,7 @@ import pytest
 import yaml
 
 from continuum import solve
-from continuum.sweep import GridError, expand, load_grid, main, run_sweep, segregation_time
+from continuum.sweep import GridError, check_grid, expand, load_grid, main, run_sweep, segregation_time
 
 GRID = {"name": "g", "base": dict(size_ratio=1.5, f_large=0.5, angle_deg=25.0, layer_height=8.0, initial="lnb",
                                   t_end=400.0, output_every=10.0, continuum={"cells": 24, "rtol": 1e-4}),
@@ -48,6 +48,7 @@ def test_sweep_rows_match_single_runs_and_the_maps_are_drawn(tmp_path):
     ({"axes": {}}, "axes"), ({"axes": {"size_ratio": []}}, "axes.size_ratio"),
     ({"axes": {"dem.box": [[5, 5]]}}, "axes.dem.box"), ({"colour": 1}, "keys"),
     ({"axes": {"f_large": [0.5, 1.5]}}, "f_large"), ({"axes": {"params.cc": [1.0]}}, "cc"),
+    ({"base": {**GRID["base"], "dem": {}}}, "base"),
 ])
 def test_bad_grids_name_the_field_before_solving(change, field):
     with pytest.raises(GridError, match=field.replace(".", r"\.")):
@@ -59,3 +60,18 @@ def test_cli_exit_status_two_on_a_bad_grid(tmp_path, capsys):
     path.write_text(yaml.safe_dump({**GRID, "axes": {"f_large": [0.5, 1.5]}}))
     assert main([str(path), "--out", str(tmp_path / "out"), "--quiet"]) == 2
     assert "f_large" in capsys.readouterr().err and not (tmp_path / "out").exists()
+
+
+def test_a_grid_file_is_read_strictly_and_its_points_name_the_file(tmp_path):
+    path = tmp_path / "grid.yaml"
+    path.write_text(yaml.safe_dump(GRID, sort_keys=False) + "name: h\n")
+    with pytest.raises(GridError, match=r"line \d+, column 1: invalid YAML: duplicate key 'name'") as info:
+        load_grid(path)
+    assert str(path) in str(info.value)
+    path.write_text(yaml.safe_dump({**GRID, "axes": {"f_large": [0.5, 1.5]}}))
+    with pytest.raises(GridError, match=r"point \{'f_large': 1.5\}: scene 'g-0001': field 'f_large'") as info:
+        check_grid(path)
+    assert str(info.value).startswith(f"{path}: ")
+    path.write_text(yaml.safe_dump(GRID))
+    grid, points = check_grid(path)
+    assert grid["name"] == "g" and len(points) == 4
