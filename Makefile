@@ -1,6 +1,9 @@
 # The two commands of the README: `make run` (the default pipeline) and `make test`.
 VENV ?= .venv
 PY := $(VENV)/bin/python
+# Snakemake parses a --configfile before the workflow's checks run and names no file on a YAML
+# error: each snakemake below is preceded by the check of its config files (file and line).
+CHECK := $(PY) -m chute_workflow.check
 CORES ?= 2
 # Rules call `python`, `lmp` and `snakemake` of the virtual environment, as if it were activated.
 export PATH := $(abspath $(VENV))/bin:$(PATH)
@@ -15,15 +18,18 @@ $(VENV)/.installed: requirements.txt pyproject.toml
 	touch $@
 
 run: $(VENV)/.installed
+	$(CHECK)
 	$(VENV)/bin/snakemake --cores $(CORES)
 
 # the README's default-run numbers and figures (docs/default_run/), from the default run's results
 docs: $(VENV)/.installed
+	$(CHECK)
 	$(VENV)/bin/snakemake --cores $(CORES) docs
 
 # The validation campaign from the committed DEM archive (README "Validation campaign"), then
 # its README tables and figures from what it wrote.
 validation: $(VENV)/.installed
+	$(CHECK) workflow/config/validation.yaml
 	$(VENV)/bin/snakemake --cores $(CORES) --configfile workflow/config/validation.yaml
 	$(MAKE) validation-docs
 
@@ -38,6 +44,7 @@ validation-docs: $(VENV)/.installed
 	@for pair in $(VALIDATION_FIGURES); do cp results/$${pair#*:}.png docs/validation/$${pair%%:*}.png; done
 
 report: $(VENV)/.installed
+	$(CHECK)
 	$(VENV)/bin/snakemake --cores $(CORES) --report results/report/snakemake_report.html
 
 test: $(VENV)/.installed

@@ -12,14 +12,13 @@ with a PlanError naming the file, the scene and the field.
 """
 from __future__ import annotations
 
-import difflib
 import glob
 import json
 import os
 import sys
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Callable
+from typing import Callable
 
 import yaml
 
@@ -51,34 +50,6 @@ def check_calibration_form(form: str, names) -> None:
 
 class PlanError(ValueError):
     """A config or scene that cannot run; the message names the file and the field."""
-
-
-def check_config_files(paths) -> None:
-    """Each config file read strictly: a duplicate key or a YAML error names the file and line."""
-    for path in paths:
-        try:
-            load_yaml(path)
-        except SceneError as error:
-            raise PlanError(f"config {error}") from None
-
-
-def check_config_keys(config: dict, schema_path: Path) -> None:
-    """Unknown config keys (top level and one level down) named with the nearest valid one,
-    before the schema's own check (whose message does not suggest a name)."""
-    schema = yaml.safe_load(Path(schema_path).read_text())
-    _check_keys(config, schema, "")
-
-
-def _check_keys(values: Any, schema: dict, prefix: str) -> None:
-    if not isinstance(values, dict) or schema.get("additionalProperties", True) is not False:
-        return
-    known = list(schema.get("properties", {}))
-    for key in values:
-        if key not in known:
-            close = difflib.get_close_matches(str(key), known, n=1, cutoff=0.6)
-            hint = f"; did you mean '{prefix}{close[0]}'?" if close else ""
-            raise PlanError(f"config: key '{prefix}{key}' is not known{hint} (known: {', '.join(known)})")
-        _check_keys(values[key], schema["properties"][key], f"{prefix}{key}.")
 
 
 def check_scene(scene: Scene) -> None:

@@ -1,7 +1,9 @@
 """The bad-input catalogue: every case is refused when the workflow plans the run, before any
-job, by name. Each case is a scene (or config) a user could write; the plan's check is the
-one `snakemake` runs at load (chute_workflow.planning), and a sample goes through the real
-`snakemake -n` as well: non-zero exit, no traceback, the scene file and the field named."""
+job, by name. Each case is a scene, config or sweep grid a user could write; the checks are
+the ones `snakemake` runs at load (chute_workflow.planning, chute_workflow.check,
+continuum.sweep.check_grid), a config file Snakemake itself cannot parse goes through the
+pre-flight `python -m chute_workflow.check`, and a sample goes through the real
+`snakemake -n` as well: non-zero exit, no traceback, the file and the field named."""
 from __future__ import annotations
 
 import copy
@@ -9,7 +11,10 @@ import copy
 import pytest
 import yaml
 
-from chute_workflow.planning import Plan, PlanError, check_config_files, check_config_keys, check_scene_file
+from chute_workflow import check
+from chute_workflow.check import CONFIG_SCHEMA, check_config, check_config_files
+from chute_workflow.planning import Plan, PlanError, check_scene_file
+from continuum.sweep import GridError, check_grid
 from tests.helpers import REPO, run_snakemake
 
 BASE = {"name": "bad", "size_ratio": 2.0, "f_large": 0.5, "angle_deg": 25, "layer_height": 10,
@@ -60,6 +65,14 @@ SCENE_CASES = [
     ("initial-no-large-layer", changed(initial="SS"), "initial"),
     ("sigmoid-string-y0", changed(initial={"sigmoid": {**SIGMOID, "y0": "a"}}), "initial.sigmoid.y0"),
     ("sigmoid-missing-keys", changed(initial={"sigmoid": {"y0": 1}}), "initial.sigmoid"),
+    ("sigmoid-typo-key", changed(initial={"sigmoid": {"y0": 5, "widht": 1, "f_bottom": 0, "f_top": 1}}),
+     "field 'initial.sigmoid.widht' is not a known key; did you mean 'initial.sigmoid.width'?"),
+    ("sigmoid-not-a-mapping", changed(initial={"sigmoid": 5}), "initial.sigmoid"),
+    ("initial-typo-sigmoid", changed(initial={"sigmod": SIGMOID}),
+     "field 'initial.sigmod' is not a known arrangement; did you mean 'initial.sigmoid'?"),
+    ("initial-typo-profile-csv", changed(initial={"profile_cvs": "f.csv"}), "did you mean 'initial.profile_csv'?"),
+    ("initial-typo-lnb", changed(initial="lbn"),
+     "field 'initial' = 'lbn' is not a known arrangement; did you mean 'lnb'?"),
     ("sigmoid-zero-width", changed(initial={"sigmoid": {**SIGMOID, "width": 0}}), "initial.sigmoid.width"),
     ("sigmoid-f-top-2", changed(initial={"sigmoid": {**SIGMOID, "f_top": 2}}), "initial.sigmoid.f_top"),
     ("profile-csv-missing", changed(initial={"profile_csv": "no_such.csv"}), "initial.profile_csv"),
@@ -123,6 +136,8 @@ SCENE_CASES = [
     ("continuum-unknown", changed(continuum={"stepper": "rk4"}), "continuum.stepper"),
     ("continuum-typo", changed(continuum={"celss": 20}), "continuum.celss"),
     ("prescribed-number", changed(continuum={"prescribed_velocity": 5}), "continuum.prescribed_velocity"),
+    ("prescribed-missing-file", changed(continuum={"prescribed_velocity": "no_such_profiles.csv"}),
+     "no_such_profiles.csv': no such file (allowed: an existing profiles.csv"),
     ("box-below-2dL", changed(dem={"box": [3, 20]}), "dem.box"),
     ("box-string", changed(dem={"box": "big"}), "dem.box"),
     ("box-1e5", changed(dem={"box": [1e5, 1e5]}), "dem.box"),
@@ -170,51 +185,146 @@ TEXT_CASES = [
     ("tab-indent", "name: bad\ndem:\n\tbox: [6, 6]\n", "invalid YAML"),
     ("a-list", "- name: bad\n", "must hold a mapping"),
     ("empty-file", "", "must hold a mapping"),
+    # YAML 1.1 reads an exponent without '.' or sign as text
+    ("t-end-1e6-text", yaml.safe_dump(BASE, sort_keys=False).replace("t_end: 40", "t_end: 1e6"),
+     "field 't_end' must be a number, got '1e6'; YAML reads 1e6 as text: write 1.0e+6 or 1000000"),
+    ("max-steps-1e6-text", yaml.safe_dump(BASE, sort_keys=False).replace("cells: 20", "cells: 20\n  max_steps: 1e6"),
+     "field 'continuum.max_steps' must be an integer, got '1e6'; YAML reads 1e6 as text: write 1000000"),
 ]
+# (id, scene mapping, files written beside it, what the message must say besides the scene file)
+FILE_CASES = [
+    ("closures-file-duplicate-key", changed(closures="cal.yaml"),
+     {"cal.yaml": "closures: paper\nparams: {c: 1.0}\nparams: {c: 2.0}\n"},
+     "field 'closures' = 'cal.yaml': file 'cal.yaml', line 3, column 1: invalid YAML: duplicate key 'params'"),
+    ("closures-file-syntax-error", changed(closures="cal.yaml"), {"cal.yaml": "closures: paper\nparams: {c: 1.0\n"},
+     "field 'closures' = 'cal.yaml': file 'cal.yaml', line 3"),
+]
+
+
+def refusal(check, path, text: str, error=PlanError) -> str:
+    """The message with which check(path) refuses the file written with `text`; it names the file."""
+    path.write_text(text)
+    with pytest.raises(error) as info:
+        check(path)
+    message = str(info.value)
+    assert str(path) in message, message
+    return message
 
 
 @pytest.mark.parametrize("scene, field", [pytest.param(s, f, id=i) for i, s, f in SCENE_CASES])
 def test_a_bad_scene_is_refused_naming_its_file_and_field(tmp_path, scene, field):
-    path = tmp_path / "bad.yaml"
-    path.write_text(yaml.safe_dump(scene, sort_keys=False))
-    with pytest.raises(PlanError) as info:
-        check_scene_file(path)
-    message = str(info.value)
-    assert str(path) in message and field in message, message
+    message = refusal(check_scene_file, tmp_path / "bad.yaml", yaml.safe_dump(scene, sort_keys=False))
+    assert field in message, message
 
 
 @pytest.mark.parametrize("text, words", [pytest.param(t, w, id=i) for i, t, w in TEXT_CASES])
 def test_a_bad_scene_file_is_refused_naming_the_file_and_line(tmp_path, text, words):
-    path = tmp_path / "bad.yaml"
-    path.write_text(text)
-    with pytest.raises(PlanError) as info:
-        check_scene_file(path)
-    message = str(info.value)
-    assert str(path) in message and words in message, message
-    if "YAML" in words or "duplicate" in words:
+    message = refusal(check_scene_file, tmp_path / "bad.yaml", text)
+    assert words in message, message
+    if "invalid YAML" in words or "duplicate" in words:
         assert "line" in message
 
 
+@pytest.mark.parametrize("scene, files, words", [pytest.param(s, f, w, id=i) for i, s, f, w in FILE_CASES])
+def test_a_bad_file_a_scene_names_is_refused_naming_both(tmp_path, monkeypatch, scene, files, words):
+    monkeypatch.chdir(tmp_path)  # the scene's files as the workflow finds them: beside it
+    for name, text in files.items():
+        (tmp_path / name).write_text(text)
+    message = refusal(check_scene_file, tmp_path / "bad.yaml", yaml.safe_dump(scene, sort_keys=False))
+    assert words in message, message
+
+
 CONFIG = {"scenes": ["workflow/scenes/ci/*.yaml"], "results": "results"}
+# (id, config, what the message must say besides the config file)
 CONFIG_CASES = [
-    ("typo-scenes", {"scene": ["x"], "results": "r"}, "did you mean 'scenes'"),
-    ("typo-dem-threads", {**CONFIG, "dem": {"thread": 2}}, "did you mean 'dem.threads'"),
+    ("typo-scenes", {"scene": ["x"], "results": "r"}, "key 'scene' is not known; did you mean 'scenes'"),
+    ("typo-dem-threads", {**CONFIG, "dem": {"thread": 2}}, "key 'dem.thread' is not known; did you mean 'dem.threads'"),
     ("typo-calibration", {**CONFIG, "calibraton": {"training": ["x"]}}, "did you mean 'calibration'"),
+    ("dem-threads-text", {**CONFIG, "dem": {"threads": "many"}},
+     "key 'dem.threads' is not allowed: 'many' is not of type 'integer' (allowed: an integer >= 1"),
+    ("dem-mpi-0", {**CONFIG, "dem": {"mpi": 0}}, "key 'dem.mpi' is not allowed: 0 is less than the minimum of 1"),
+    ("figure-times-20", {**CONFIG, "figure_times": 20}, "key 'figure_times' is not allowed: 20 is greater"),
+    ("scenes-empty", {"scenes": []}, "key 'scenes' is not allowed: [] should be non-empty"),
+    ("scenes-a-string", {"scenes": "workflow/scenes/ci/*.yaml"}, "key 'scenes' is not allowed"),
+    ("training-missing", {**CONFIG, "calibration": {"forms": {"paper": ["c"]}}},
+     "key 'calibration.training' is missing"),
+    ("form-fits-unknown-constant", {**CONFIG, "calibration": {"training": ["x"], "forms": {"paper": ["z"]}}},
+     "key 'calibration.forms.paper[0]' is not allowed: 'z' is not one of"),
+    ("archive-a-number", {**CONFIG, "dem_archive": 5}, "key 'dem_archive' is not allowed"),
+    ("one-way-text", {**CONFIG, "one_way": "yes"}, "key 'one_way' is not allowed"),
 ]
 
 
 @pytest.mark.parametrize("config, words", [pytest.param(c, w, id=i) for i, c, w in CONFIG_CASES])
-def test_an_unknown_config_key_is_named_with_the_nearest_one(config, words):
-    with pytest.raises(PlanError, match=words.replace(".", r"\.")):
-        check_config_keys(config, REPO / "workflow/schemas/config.schema.yaml")
+def test_a_bad_config_is_refused_naming_its_file_and_key(tmp_path, config, words):
+    message = refusal(lambda path: check_config(config, CONFIG_SCHEMA, check_config_files([path])),
+                      tmp_path / "config.yaml", yaml.safe_dump(config, sort_keys=False))
+    assert message.startswith(f"config file '{tmp_path / 'config.yaml'}'") and words in message, message
 
 
-def test_a_duplicate_config_key_names_the_config_file_and_line(tmp_path):
+def test_a_config_key_is_named_in_the_file_whose_value_wins(tmp_path):
+    first, second = tmp_path / "first.yaml", tmp_path / "second.yaml"
+    first.write_text("scenes: [a]\ndem: {threads: 1}\n")
+    second.write_text("dem: {threads: many}\n")
+    with pytest.raises(PlanError, match=f"config file '{second}': key 'dem.threads'"):
+        check_config({"scenes": ["a"], "dem": {"threads": "many"}}, CONFIG_SCHEMA, check_config_files([first, second]))
+    with pytest.raises(PlanError, match=r"config \(--config\): key 'dem.threads'"):
+        check_config({"scenes": ["a"], "dem": {"threads": "many"}}, CONFIG_SCHEMA, check_config_files([first]))
+
+
+# (id, config file text, what the message must say besides the file): Snakemake parses these
+# itself before the Snakefile runs, so only the pre-flight check names the file and line.
+CONFIG_FILE_CASES = [
+    ("config-duplicate-key", "scenes: [a]\nresults: r\nresults: s\n",
+     "line 3, column 1: invalid YAML: duplicate key 'results'"),
+    ("config-syntax-bracket", "scenes: [workflow/scenes/ci/*.yaml\nresults: r\n", "line 2, column 8: invalid YAML"),
+    ("config-tab-indent", "scenes:\n\t- a.yaml\n", "line 2, column 1: invalid YAML"),
+    ("config-a-list", "- scenes\n", "must hold a mapping of config keys"),
+]
+
+
+@pytest.mark.parametrize("text, words", [pytest.param(t, w, id=i) for i, t, w in CONFIG_FILE_CASES])
+def test_the_pre_flight_check_names_the_config_file_and_line(tmp_path, capsys, text, words):
     path = tmp_path / "config.yaml"
-    path.write_text("scenes: [a]\nresults: r\nresults: s\n")
-    with pytest.raises(PlanError, match=r"line 3.*duplicate key 'results'") as info:
-        check_config_files([path])
-    assert str(path) in str(info.value)
+    path.write_text(text)
+    assert check.main([str(path)]) == 2
+    message = capsys.readouterr().err
+    assert f"file '{path}'" in message and words in message, message
+
+
+def test_the_pre_flight_check_passes_every_committed_config(capsys):
+    for path in sorted((REPO / "workflow/config").glob("*.yaml")):
+        assert check.main([str(path)]) == 0, capsys.readouterr().err
+    assert check.DEFAULT_CONFIG.relative_to(REPO).as_posix() in (REPO / "Snakefile").read_text()
+
+
+def test_the_makefile_checks_each_config_before_snakemake_reads_it():
+    recipes = [line.strip() for line in (REPO / "Makefile").read_text().splitlines() if line.startswith("\t")]
+    runs = [k for k, line in enumerate(recipes) if line.startswith("$(VENV)/bin/snakemake")]
+    assert runs
+    for k in runs:
+        configs = [word for word in recipes[k].split() if word.endswith(".yaml")]
+        assert recipes[k - 1].startswith("$(CHECK)") and recipes[k - 1].split()[1:] == configs, recipes[k - 1]
+
+
+GRID = {"name": "g", "base": {key: BASE[key] for key in ("size_ratio", "f_large", "angle_deg", "layer_height",
+                                                       "initial", "t_end", "output_every", "continuum")},
+        "axes": {"f_large": [0.25, 0.5]}}
+# (id, sweep grid file text, what the message must say besides the grid file)
+GRID_CASES = [
+    ("grid-duplicate-key", yaml.safe_dump(GRID, sort_keys=False) + "name: h\n", "duplicate key 'name'"),
+    ("grid-syntax-error", "name: g\naxes: {f_large: [0.5\n", "invalid YAML"),
+    ("grid-point-out-of-range", yaml.safe_dump({**GRID, "axes": {"f_large": [0.5, 1.5]}}),
+     "scene 'g-0001': field 'f_large' = 1.5 is out of range"),
+    ("grid-axis-typo", yaml.safe_dump({**GRID, "axes": {"params.cc": [1.0]}}),
+     "field 'params.cc' is not a known field"),
+    ("grid-base-with-dem", yaml.safe_dump({**GRID, "base": {**GRID["base"], "dem": {}}}), "field 'base'"),
+]
+
+
+@pytest.mark.parametrize("text, words", [pytest.param(t, w, id=i) for i, t, w in GRID_CASES])
+def test_a_bad_sweep_grid_is_refused_naming_its_file_and_field(tmp_path, text, words):
+    assert words in refusal(check_grid, tmp_path / "grid.yaml", text, GridError)
 
 
 def full_config(**changes):
@@ -224,18 +334,22 @@ def full_config(**changes):
     return {**config, **changes}
 
 
-@pytest.mark.parametrize("changes, words", [
-    pytest.param({"scenes": ["workflow/scenes/none/*.yaml"]}, "matches no scene file", id="no-scene-files"),
-    pytest.param({"replicas": {"ci-mono": "ci-r1.5-lnb"}}, "another DEM seed", id="replica-not-a-replica"),
-    pytest.param({"replicas": {"nope": "ci-mono"}}, "must be a scene", id="replica-unknown"),
-    pytest.param({"calibration": {"training": ["ci-model-only"]}}, "with dem and continuum", id="training-no-dem"),
-    pytest.param({"calibration": {"training": ["ci-r1.5-lnb"], "forms": {"paper": ["c", "k"]}}},
-                 r"calibration.forms.paper.*cannot fit \['k'\]", id="form-fits-another-forms-constant"),
-    pytest.param({"calibration": {"training": ["ci-r1.5-lnb"], "forms": {"paper": ["c"], "asymmetric": ["c", "k"]}}},
-                 "two or more training scenes", id="forms-need-cross-validation"),
-    pytest.param({"rheology": ["workflow/scenes/ci/ci-model-only.yaml"]}, "must also be in 'scenes'",
-                 id="rheology-without-dem"),
-])
+# (id, changes to a valid config, what the message must say): consistent keys, a plan that cannot run
+PLAN_CASES = [
+    ("no-scene-files", {"scenes": ["workflow/scenes/none/*.yaml"]}, "matches no scene file"),
+    ("replica-not-a-replica", {"replicas": {"ci-mono": "ci-r1.5-lnb"}}, "another DEM seed"),
+    ("replica-unknown", {"replicas": {"nope": "ci-mono"}}, "must be a scene"),
+    ("training-no-dem", {"calibration": {"training": ["ci-model-only"]}}, "with dem and continuum"),
+    ("form-fits-another-forms-constant", {"calibration": {"training": ["ci-r1.5-lnb"], "forms": {"paper": ["c", "k"]}}},
+     r"calibration.forms.paper.*cannot fit \['k'\]"),
+    ("forms-need-cross-validation",
+     {"calibration": {"training": ["ci-r1.5-lnb"], "forms": {"paper": ["c"], "asymmetric": ["c", "k"]}}},
+     "two or more training scenes"),
+    ("rheology-without-dem", {"rheology": ["workflow/scenes/ci/ci-model-only.yaml"]}, "must also be in 'scenes'"),
+]
+
+
+@pytest.mark.parametrize("changes, words", [pytest.param(c, w, id=i) for i, c, w in PLAN_CASES])
 def test_an_inconsistent_config_is_refused_before_any_job(changes, words):
     with pytest.raises(PlanError, match=words):
         Plan(full_config(**changes), REPO, say=lambda text: None)
@@ -244,7 +358,8 @@ def test_an_inconsistent_config_is_refused_before_any_job(changes, words):
 def test_catalogue_covers_every_field_and_is_large():
     from chute_core.fields import FIELDS
 
-    cases = len(SCENE_CASES) + len(TEXT_CASES) + len(CONFIG_CASES) + 1 + 5
+    cases = sum(len(catalogue) for catalogue in (SCENE_CASES, TEXT_CASES, FILE_CASES, CONFIG_CASES, CONFIG_FILE_CASES,
+                                                 PLAN_CASES, GRID_CASES, SNAKEMAKE_CASES, SNAKEMAKE_FILE_CASES))
     assert cases >= 80
     named = {field for _, _, field in SCENE_CASES}
     untested = [f.path for f in FIELDS if not any(n == f.path or n.startswith(f.path + ".") for n in named)]
@@ -252,32 +367,45 @@ def test_catalogue_covers_every_field_and_is_large():
     assert set(untested) <= {"params.A", "params.B", "params.c1", "params.c2", "params.a0", "params.a1"}, untested
 
 
-@pytest.mark.pipeline
-@pytest.mark.parametrize("scene, field", [
-    pytest.param(changed(continuum={"cells": 1}), "continuum.cells", id="cli-cells"),
-    pytest.param(changed(dem={"kn": 0}), "dem.kn", id="cli-dem-kn"),
-    pytest.param(changed(parms={"c": 1}), "did you mean 'params'", id="cli-typo-section"),
-    pytest.param(changed(initial=["L", "L"]), "initial", id="cli-layers"),
-])
-def test_snakemake_refuses_a_bad_scene_at_load_without_a_traceback(tmp_path, scene, field):
+# (id, scene mapping, what the output must say besides the scene file)
+SNAKEMAKE_CASES = [
+    ("cli-cells", changed(continuum={"cells": 1}), "continuum.cells"),
+    ("cli-dem-kn", changed(dem={"kn": 0}), "dem.kn"),
+    ("cli-typo-section", changed(parms={"c": 1}), "did you mean 'params'"),
+    ("cli-layers", changed(initial=["L", "L"]), "initial"),
+]
+# (id, scene file text, config beside the scenes (None: scenes and results only), what the
+# output must say besides the file it names)
+SNAKEMAKE_FILE_CASES = [
+    ("cli-duplicate-key", yaml.safe_dump(BASE, sort_keys=False) + "t_end: 80\n", None, "duplicate key 't_end'"),
+    ("cli-config-schema", yaml.safe_dump(BASE, sort_keys=False), {"dem": {"threads": "many"}},
+     "key 'dem.threads' is not allowed: 'many' is not of type 'integer'"),
+]
+
+
+def snakemake_dry_run(tmp_path, scene_text: str, extra_config: dict | None = None):
+    """`snakemake -n` on a config of one scene file: it fails, without a traceback."""
     path = tmp_path / "bad.yaml"
-    path.write_text(yaml.safe_dump(scene, sort_keys=False))
-    config = tmp_path / "config.yaml"
-    config.write_text(yaml.safe_dump({"scenes": [str(path)], "results": str(tmp_path / "results")}))
-    done = run_snakemake("-n", "--configfile", str(config), workdir=tmp_path, check=False, timeout=120)
+    path.write_text(scene_text)
+    config_path = tmp_path / "config.yaml"
+    config = {"scenes": [str(path)], "results": str(tmp_path / "results"), **(extra_config or {})}
+    config_path.write_text(yaml.safe_dump(config))
+    done = run_snakemake("-n", "--configfile", str(config_path), workdir=tmp_path, check=False, timeout=120)
     output = done.stdout + done.stderr
-    assert done.returncode != 0
-    assert "Traceback" not in output
+    assert done.returncode != 0 and "Traceback" not in output, output[-2000:]
+    return path, config_path, output
+
+
+@pytest.mark.pipeline
+@pytest.mark.parametrize("scene, field", [pytest.param(s, f, id=i) for i, s, f in SNAKEMAKE_CASES])
+def test_snakemake_refuses_a_bad_scene_at_load_without_a_traceback(tmp_path, scene, field):
+    path, _, output = snakemake_dry_run(tmp_path, yaml.safe_dump(scene, sort_keys=False))
     assert str(path) in output and field in output, output[-2000:]
 
 
 @pytest.mark.pipeline
-def test_snakemake_names_the_line_of_a_duplicate_key(tmp_path):
-    path = tmp_path / "bad.yaml"
-    path.write_text(yaml.safe_dump(BASE, sort_keys=False) + "t_end: 80\n")
-    config = tmp_path / "config.yaml"
-    config.write_text(yaml.safe_dump({"scenes": [str(path)], "results": str(tmp_path / "results")}))
-    done = run_snakemake("-n", "--configfile", str(config), workdir=tmp_path, check=False, timeout=120)
-    output = done.stdout + done.stderr
-    assert done.returncode != 0 and "Traceback" not in output
-    assert str(path) in output and "duplicate key 't_end'" in output and "line" in output
+@pytest.mark.parametrize("text, config, words", [pytest.param(t, c, w, id=i) for i, t, c, w in SNAKEMAKE_FILE_CASES])
+def test_snakemake_names_the_file_of_a_bad_scene_or_config_at_load(tmp_path, text, config, words):
+    path, config_path, output = snakemake_dry_run(tmp_path, text, config)
+    named = config_path if config else path
+    assert f"'{named}'" in output and words in output, output[-2000:]

@@ -6,17 +6,18 @@ from pathlib import Path
 from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
+from chute_workflow.check import check_config, check_config_files
 from chute_workflow.planning import DEM_PARTS, FIGURES, SINGLE_SPECIES_FIGURES, Plan, PlanError, alternatives
-from chute_workflow.planning import check_config_files, check_config_keys
 
 REPO = Path(workflow.basedir)
 CONFIG_SCHEMA = REPO / "workflow/schemas/config.schema.yaml"
+# Lowest precedence first: the Snakefile's own configfile, then each --configfile.
+_config_files = [f for f in workflow.configfiles if f not in workflow.overwrite_configfiles]
 try:
-    check_config_files(workflow.configfiles)
-    check_config_keys(config, CONFIG_SCHEMA)
+    check_config(config, CONFIG_SCHEMA, check_config_files(_config_files + list(workflow.overwrite_configfiles)))
 except PlanError as error:
     raise WorkflowError(str(error)) from None
-validate(config, CONFIG_SCHEMA)
+validate(config, CONFIG_SCHEMA)  # passes after check_config; it fills in the schema's defaults
 try:
     PLAN = Plan(config, REPO)
 except PlanError as error:

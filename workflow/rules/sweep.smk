@@ -1,15 +1,18 @@
 # What-if sweeps: the model on a grid of scenes (continuum.sweep), one summary table and a
-# map per pair of axes. Config: `sweeps: [workflow/sweeps/NAME.yaml, ...]`, each grid checked
-# against workflow/schemas/sweep.schema.yaml here and every scene of it by the sweep itself.
-import yaml
+# map per pair of axes. Config: `sweeps: [workflow/sweeps/NAME.yaml, ...]`, each grid read
+# strictly, every scene of it checked (continuum.sweep.check_grid) and the grid checked against
+# workflow/schemas/sweep.schema.yaml here, when the workflow loads: a bad grid runs no job.
+from chute_workflow.check import check_schema
+from continuum.sweep import GridError, check_grid
 
 SWEEP_SCHEMA = REPO / "workflow/schemas/sweep.schema.yaml"
 SWEEPS = {}
 for _grid in config.get("sweeps", []):
     _path = REPO / _grid
-    if not _path.is_file():
-        raise WorkflowError(f"config: sweeps: {_grid}: no such file")
-    validate(yaml.safe_load(_path.read_text()), SWEEP_SCHEMA)
+    try:
+        check_schema(check_grid(_path)[0], SWEEP_SCHEMA, f"sweep grid {str(_path)!r}")
+    except (GridError, PlanError) as error:
+        raise WorkflowError(f"config 'sweeps': {error}") from None
     SWEEPS[_path.stem] = _path
 SWEEP_OUTPUTS = [f"{RESULTS}/sweeps/{name}/summary.csv" for name in SWEEPS]
 
