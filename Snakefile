@@ -57,6 +57,7 @@ localrules:
     compare,
     figures,
     figures_single_species,
+    model_band,
     collect_metrics,
     html_report,
     rheology_fit,

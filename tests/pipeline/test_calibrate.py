@@ -111,5 +111,11 @@ def test_cross_validation_finds_the_form_the_dem_was_made_with(tmp_path):
     for name in ("c", "q"):
         spread = result["uncertainty"][name]
         assert spread["std_curvature"] >= 0 and 0 <= spread["std_jackknife"] < 0.1 * max(abs(truth[name]), 1)
+    # the fit without each training scene is kept (the model band's jackknife), and gives that spread back
+    folds = result["uncertainty"]["leave_one_out"]
+    assert sorted(folds) == sorted(case["name"] for case in training)
+    values = np.array([fit["q"] for fit in folds.values()])
+    assert result["uncertainty"]["q"]["std_jackknife"] == pytest.approx(
+        np.sqrt((len(values) - 1) / len(values) * np.sum((values - values.mean()) ** 2)), rel=1e-6)
     # the held-out score is never better than the in-sample one
     assert forms.loc["size_ratio", "cv_score"] >= forms.loc["size_ratio", "train_score"] - 1e-9

@@ -105,3 +105,18 @@ def test_f_L_figure_from_the_rules_files_with_a_replica(tmp_path):
     assert all(path.stat().st_size > 5000 for path in outputs.values())
     height, width = plt.imread(outputs["f_L_profiles"]).shape[:2]
     assert width > 1.5 * height  # the long-window panel sits beside the output-time panel
+
+
+def test_model_band_is_moved_into_dem_coordinates_like_the_model_line(tmp_path):
+    band = pd.DataFrame(dict(t=[2.0, 4.0], ycom_L_low=[7.9, 7.8], ycom_L_high=[8.1, 8.2], ycom_S_low=[13.9, 13.8],
+                             ycom_S_high=[14.1, 14.2]))
+    band.to_csv(tmp_path / "ycom_band.csv", index=False)
+    (tmp_path / "alignment.json").write_text(json.dumps({"base_offset": 0.3}))
+    moved = figures.model_band({"model_band": tmp_path / "ycom_band.csv", "alignment": tmp_path / "alignment.json"})
+    assert np.allclose(moved["ycom_L_high"], [8.4, 8.5]) and np.allclose(moved["t"], [2.0, 4.0])
+    assert figures.model_band({}) is None
+    series = {"dem": pd.DataFrame(dict(t=[2.0, 4.0], ycom_L=[8.0, 8.1], ycom_S=[14.0, 14.0])),
+              "continuum": pd.DataFrame(dict(t=[2.0, 4.0], ycom_L=[8.3, 8.4], ycom_S=[14.3, 14.2]))}
+    figures.series_figure(series, [("ycom_L", "tab:blue", "large"), ("ycom_S", "tab:olive", "small")],
+                          tmp_path / "ycom.png", "band", "ycom", band=moved)
+    assert (tmp_path / "ycom.png").stat().st_size > 5000

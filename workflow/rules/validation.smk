@@ -92,6 +92,22 @@ if WRITES_CLOSURE_SET:
             write_text_atomically(output[0], closure_set_text(Path(input[0]).read_text(), input[0]))
 
 
+rule model_band:
+    input:
+        scene=f"{RESULTS}/{{scene}}/continuum/scene.yaml",
+        calibration=rules.calibrate.output.calibration,
+    output:
+        f"{RESULTS}/{{scene}}/continuum/ycom_band.csv",
+    log:
+        f"{RESULTS}/{{scene}}/logs/model_band.log",
+    benchmark:
+        f"{RESULTS}/{{scene}}/benchmarks/model_band.tsv"
+    conda:
+        "../../envs/continuum.yaml"
+    script:
+        "../scripts/model_band.py"
+
+
 rule closure_study:
     """What each closure buys: every form the calibration fitted, on every mixture with DEM."""
     input:

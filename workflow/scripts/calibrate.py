@@ -207,6 +207,7 @@ def study_form(evaluator, form, names, fixed, training, max_evaluations):
         fold = fit(evaluator, form, names, fixed, others, full.x, max_evaluations, f"without {name}")
         fold_params = {**fixed, **to_params(fold.x, names)}
         folds.append(to_params(fold.x, names))
+        row.setdefault("leave_one_out", {})[name] = folds[-1]
         held_out.append(scene_score(evaluator, form, fold_params, name))
         row[f"cv_{name}"] = held_out[-1]
     row["train_score"] = math.sqrt(float(np.mean([row[f"train_{n}"] ** 2 for n in training])))
@@ -276,8 +277,12 @@ def main(training, fixed, out_yaml, out_trace, forms=None, max_evaluations=60, m
         "objective": "sum over training scenes and species of the mean squared ycom change error / h^2",
         "ycom_change_rms_error": float(chosen["train_score"]),
         "evaluations": int(chosen["evaluations"]), "converged": bool(chosen["converged"]),
-        "uncertainty": {n: {"std_curvature": float(chosen[f"{n}_std_curvature"]),
-                            "std_jackknife": float(chosen[f"{n}_std_jackknife"])} for n in names},
+        "uncertainty": {**{n: {"std_curvature": float(chosen[f"{n}_std_curvature"]),
+                               "std_jackknife": float(chosen[f"{n}_std_jackknife"])} for n in names},
+                        # the fits without each training scene: the model band's jackknife (model_band.py)
+                        **({"leave_one_out": {left_out: {n: float(v) for n, v in fit.items()}
+                                              for left_out, fit in chosen["leave_one_out"].items()}}
+                           if chosen.get("leave_one_out") else {})},
         "selection": {"rule": "lowest leave-one-out cross-validation score within the training scenes "
                               "(RMS of the left-out scene's ycom change error / h); held-back scenes never enter",
                       "cv_score": {r["form"]: float(r["cv_score"]) for r in rows}},
@@ -288,7 +293,8 @@ def main(training, fixed, out_yaml, out_trace, forms=None, max_evaluations=60, m
     }, sort_keys=False)
     write_text_atomically(out_yaml, text)
     if out_forms:
-        write_text_atomically(out_forms, pd.DataFrame(rows).to_csv(index=False, float_format="%.6g"))
+        write_text_atomically(out_forms, pd.DataFrame(rows).drop(columns="leave_one_out", errors="ignore")
+                              .to_csv(index=False, float_format="%.6g"))
     if package:
         write_text_atomically(package[0], closure_set_text(text, package[1]))
     write_text_atomically(out_trace, pd.DataFrame(trace).to_csv(index=False, float_format="%.6g"))

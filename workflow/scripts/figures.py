@@ -176,9 +176,20 @@ def noise_band(values: pd.Series) -> np.ndarray:
     return np.full(len(values), noise if np.isfinite(noise) else 0.0)
 
 
-def series_figure(series, columns, path, title, ylabel, replicas=()):
+def model_band(files: dict):
+    """The two-way model's ycom band from its constants' jackknife (rule model_band), in DEM
+    coordinates like the model line; None where the run has none."""
+    if "model_band" not in files:
+        return None
+    band = pd.read_csv(files["model_band"])
+    columns = [c for c in band.columns if c != "t"]
+    return model_in_dem_coordinates(band, base_offset(files.get("alignment")), columns)
+
+
+def series_figure(series, columns, path, title, ylabel, replicas=(), band=None):
     """DEM symbols with their window-noise band, model lines; replicas (other DEM seeds of the
-    scene, where the config has them) as crosses: their spread is the seed-to-seed noise."""
+    scene, where the config has them) as crosses: their spread is the seed-to-seed noise; the
+    two-way model's band from its constants' uncertainty (model_band), hatched, where given."""
     fig, ax = plt.subplots(figsize=(5, 3.6))
     # a species no source has (the absent one of a monodisperse scene) gets no entry at all
     columns = [c for c in columns if any(frame[c[0]].notna().any() for frame in series.values())]
@@ -188,12 +199,16 @@ def series_figure(series, columns, path, title, ylabel, replicas=()):
         for source, frame in series.items():
             if source == "dem":
                 ax.plot(frame["t"], frame[column], "o", ms=3, mfc="none", color=colour, label=f"{name} DEM")
-                band = noise_band(frame[column])
-                ax.fill_between(frame["t"], frame[column] - band, frame[column] + band, color=colour,
+                noise = noise_band(frame[column])
+                ax.fill_between(frame["t"], frame[column] - noise, frame[column] + noise, color=colour,
                                 alpha=0.15, lw=0)
             else:
                 style, label = MODEL_STYLES[source]
                 ax.plot(frame["t"], frame[column], style, color=colour, lw=1.4, label=f"{name} {label}")
+                if source == "continuum" and band is not None:
+                    ax.fill_between(band["t"], band[f"{column}_low"], band[f"{column}_high"], facecolor="none",
+                                    edgecolor=colour, hatch="////", lw=0, alpha=0.5,
+                                    label=f"{name} model, constants +- jackknife")
     ax.set_xlabel(r"$t$ / $(d/g)^{1/2}$")
     ax.set_ylabel(ylabel)
     if ax.get_legend_handles_labels()[0]:
@@ -213,7 +228,8 @@ def main(scene, files, outputs, figure_times):
     replicas = [pd.read_csv(path) for path in files.get("replica_timeseries") or []]
     if "ycom" in outputs:
         series_figure(series, [("ycom_L", SPECIES_COLOURS["L"], "large"), ("ycom_S", SPECIES_COLOURS["S"], "small")],
-                      outputs["ycom"], f"{scene}: species centre of mass", r"$y_{com}$ / $d$", replicas)
+                      outputs["ycom"], f"{scene}: species centre of mass", r"$y_{com}$ / $d$", replicas,
+                      model_band(files))
     series_figure(series, [("v_avg", "k", "")], outputs["v_avg"], f"{scene}: depth-averaged velocity",
                   r"$v_{avg}$ / $(gd)^{1/2}$")
     fig, axes = plt.subplots(1, 2, figsize=(8.6, 4), sharey=True)
