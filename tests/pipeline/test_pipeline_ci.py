@@ -1,6 +1,8 @@
 """The CI-sized pipeline end to end with real LAMMPS and the real solver, then a check of what
-it wrote: every file of the data contract, its columns, finite values, loose physical bounds."""
+it wrote: every file of the data contract, its columns, finite values, loose physical bounds,
+and of what the console showed: progress lines of DEM and the model, the summary at the end."""
 import json
+import re
 
 import numpy as np
 import pandas as pd
@@ -16,8 +18,9 @@ SCENES = {s["name"]: s for s in (yaml.safe_load(p.read_text()) for p in sorted((
 
 
 @pytest.fixture(scope="module")
-def results(tmp_path_factory):
-    """The CI config run end to end, on copies of its scenes (so tests may edit them)."""
+def pipeline(tmp_path_factory):
+    """The CI config run end to end, on copies of its scenes (so tests may edit them): its
+    results folder and what snakemake printed (stdout, stderr)."""
     work = tmp_path_factory.mktemp("ci-pipeline")
     (work / "scenes").mkdir()
     for name in SCENES:
@@ -25,8 +28,28 @@ def results(tmp_path_factory):
     config = yaml.safe_load(CONFIG.read_text())
     config["scenes"] = [str(work / "scenes" / "*.yaml")]
     (work / "config.yaml").write_text(yaml.safe_dump(config))
-    run_snakemake("--cores", "2", "--configfile", str(work / "config.yaml"), workdir=work, timeout=1500)
-    return work / "results"
+    done = run_snakemake("--cores", "2", "--configfile", str(work / "config.yaml"), workdir=work, timeout=1500)
+    return work / "results", done.stdout, done.stderr
+
+
+@pytest.fixture(scope="module")
+def results(pipeline):
+    return pipeline[0]
+
+
+def test_console_shows_progress_and_the_summary(pipeline):
+    """scripts/console.py: a DEM and a model progress line (time reached, ETA) while jobs run,
+    and at the end the per-scene summary with the path of the report."""
+    results, stdout, stderr = pipeline
+    console = stdout + stderr
+    eta = r"ETA (\d\d:\d\d:\d\d|\?)"
+    dem = re.findall(rf"^ci-\S+ DEM \w+: t = \S+ / \S+ \([\d.]+%\), \S+ time units/s, {eta}$", console, re.M)
+    model = re.findall(rf"^ci-\S+ continuum(?:_oneway)?: t = \S+ / \S+ \([\d.]+%\), \S+ time units/s, {eta}, "
+                       r"[\d.]+ s so far$", console, re.M)
+    assert dem and model, console[-4000:]
+    summary = stdout[stdout.index("scene  "):] if "scene  " in stdout else ""
+    assert all(re.search(rf"^{name}\s", summary, re.M) for name in SCENES), stdout[-4000:]
+    assert f"report: {(results / 'report/report.html').resolve()}" in summary.splitlines(), stdout[-4000:]
 
 
 def dry_run(results, *args):
