@@ -374,6 +374,13 @@ class Plan:
         return {"replica_timeseries": [self.dem_file(rep, "timeseries.csv") for rep in replicas],
                 "replica_profiles": [self.dem_file(rep, "profiles.csv") for rep in replicas]}
 
+    def model_band_input(self, scene: str) -> dict:
+        """The model's ycom band from its constants' jackknife (rule model_band), where the
+        scene's model runs on this run's calibration of at least two training scenes (one
+        leave-one-out fit each) and has DEM to draw it beside."""
+        banded = len(self.training_scenes) >= 2 and scene in self.mixture_dem_scenes
+        return {"model_band": f"{self.results}/{scene}/continuum/ycom_band.csv"} if banded else {}
+
     def validation_outputs(self) -> dict:
         """What the validation stage makes under this config, by name."""
         files = {}

@@ -95,6 +95,17 @@ def test_replica_pairs_and_their_inputs(tmp_path):
     with pytest.raises(PlanError, match="never fitted on"):
         Plan(config(scenes=[str(scenes / "*.yaml")], replicas={"ci-r1.5-lnb-seed2": "ci-r1.5-lnb"},
                     calibration={"training": ["ci-r1.5-lnb-seed2"]}), tmp_path, cwd=tmp_path, say=quiet)
+    # no model band from a calibration on one training scene (it has no leave-one-out fits); on
+    # two, every mixture with DEM gets one, not the model-only scene
+    raw["name"], raw["f_large"] = "ci-r1.5-lnb-f0.25", 0.25
+    (scenes / "other.yaml").write_text(yaml.safe_dump(raw))
+    assert Plan(config(scenes=[str(scenes / "*.yaml")], calibration={"training": ["ci-r1.5-lnb"]}), tmp_path,
+                cwd=tmp_path, say=quiet).model_band_input("ci-r1.5-lnb") == {}
+    two = Plan(config(scenes=[str(scenes / "*.yaml")], calibration={"training": ["ci-r1.5-lnb", "ci-r1.5-lnb-f0.25"]}),
+               tmp_path, cwd=tmp_path, say=quiet)
+    assert two.model_band_input("ci-r1.5-lnb") == {"model_band": "results/ci-r1.5-lnb/continuum/ycom_band.csv"}
+    assert two.model_band_input("ci-model-only") == {}
+    (scenes / "other.yaml").unlink()
     # a calibrating run scores every calibrated form on each mixture with DEM, replicas left out
     calibrating = Plan(config(scenes=[str(scenes / "*.yaml")], replicas={"ci-r1.5-lnb-seed2": "ci-r1.5-lnb"},
                               calibration={"training": ["ci-r1.5-lnb"]}), tmp_path, cwd=tmp_path, say=quiet)

@@ -98,3 +98,7 @@ def seed_pair_inputs(wildcards):
 
 def replica_series_input(wildcards):
     return PLAN.replica_series_input(wildcards.scene)
+
+
+def model_band_input(wildcards):
+    return PLAN.model_band_input(wildcards.scene)

@@ -15,13 +15,6 @@ rule compare:
         "../scripts/compare.py"
 
 
-def model_band_input(wildcards):
-    """The model's ycom band from its constants' jackknife (rule model_band), where the scene's
-    model runs on this run's calibration of at least two training scenes."""
-    banded = len(TRAINING_SCENES) >= 2 and wildcards.scene in MIXTURE_DEM_SCENES
-    return {"model_band": f"{RESULTS}/{wildcards.scene}/continuum/ycom_band.csv"} if banded else {}
-
-
 rule figures:
     input:
         unpack(comparison_inputs),
