@@ -23,11 +23,9 @@ residual and lambda. Beyond the first and last stored time v is held at its valu
 """
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 
-from chute_core.scene import Scene, SceneError
+from chute_core.scene import Scene, SceneError, scene_file_path
 
 from .averaging import WINDOW
 
@@ -62,9 +60,7 @@ class PrescribedVelocity:
     def from_csv(cls, path, scene: Scene) -> "PrescribedVelocity":
         import pandas as pd
 
-        path = Path(str(path))
-        if not path.is_absolute() and scene.source is not None and not path.exists():
-            path = scene.source.parent / path
+        path = scene_file_path(path, scene.source.parent if scene.source is not None else None)
         field = "continuum.prescribed_velocity"
         if not path.is_file():
             raise SceneError(f"scene '{scene.name}': field '{field}' = {str(path)!r}: no such file")
