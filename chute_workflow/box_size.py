@@ -1,5 +1,5 @@
 """DEM error against run time: what a smaller periodic box costs in accuracy (workflow rule
-dem_box_size, results/validation/dem_box_size.csv and .png).
+dem_box_size, <results>/validation/dem_box_size.csv and .png; results/box_study/ in its config).
 
 One scene's DEM at several box sizes L x L, all read up to a common time t_max. For each box:
 
@@ -18,7 +18,9 @@ One scene's DEM at several box sizes L x L, all read up to a common time t_max. 
 
 The error of a box holds its own seed noise and the reference's: two runs that differ by noise
 alone differ by about sqrt(2) sigma, the limit `recommended_box` judges against (column
-`recommended`).
+`recommended`), and the uncertainty of each error (`<q>_error_uncertainty`): sqrt(2) x the box's
+own seed noise, or that of the largest seeded box for a larger box without a second seed (an
+upper bound either way: the larger reference box is the quieter of the two runs).
 
 What the reference box costs to its steady state: its CPU seconds per time unit (to t_max) times
 the time the model, on the reference scene with its closures, takes to settle (t_steady_model:
@@ -137,6 +139,23 @@ def model_settling_time(scene: dict) -> tuple[float, dict]:
         record["closures"]
 
 
+def with_error_uncertainty(table: pd.DataFrame) -> pd.DataFrame:
+    """Each box's error with its uncertainty, sqrt(2) sigma_q (see the module's docstring); zero
+    for the reference, NaN below the smallest seeded box where the box has no seed of its own."""
+    seeded = table[table["ycom_L_seed_noise"].notna()].sort_values("box")
+    columns = {}
+    for q in QUANTITIES:
+        values = []
+        for _, row in table.iterrows():
+            noise = row[f"{q}_seed_noise"]
+            if not np.isfinite(noise):
+                larger_than = seeded[seeded["box"] < row["box"]]
+                noise = larger_than[f"{q}_seed_noise"].iloc[-1] if len(larger_than) else math.nan
+            values.append(0.0 if bool(row["reference"]) else math.sqrt(2.0) * noise)
+        columns[f"{q}_error_uncertainty"] = values
+    return table.assign(**columns)
+
+
 def with_cost_to_steady(table: pd.DataFrame, t_steady: float) -> pd.DataFrame:
     """Each box's CPU seconds per time unit and to the model's t_steady; which box is recommended."""
     box, _ = recommended_box(table)
@@ -146,21 +165,30 @@ def with_cost_to_steady(table: pd.DataFrame, t_steady: float) -> pd.DataFrame:
 
 
 def figure(table: pd.DataFrame, path) -> None:
-    """Error (filled) and seed noise (open) of each quantity against CPU seconds, log axes."""
+    """Error (filled), seed noise (open) and the noise of a difference (dotted) of each quantity
+    against CPU seconds, log axes."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    from matplotlib import ticker
 
     others = table[~table["reference"].astype(bool)]
     fig, axes = plt.subplots(1, len(QUANTITIES), figsize=(4 * len(QUANTITIES), 3.6), constrained_layout=True)
     for ax, q in zip(axes, QUANTITIES):
         ax.loglog(others["cpu_s"], others[f"{q}_error"], "o-", label="difference from the largest box")
+        if f"{q}_error_uncertainty" in others:
+            ax.loglog(others["cpu_s"], others[f"{q}_error_uncertainty"], ":", color="grey",
+                      label="sqrt(2) x seed noise: a difference of noise alone")
         noisy = table[table[f"{q}_seed_noise"].notna()]
         ax.loglog(noisy["cpu_s"], noisy[f"{q}_seed_noise"], "s--", mfc="none", label="seed-to-seed noise")
         for _, row in others.iterrows():
             ax.annotate(f"{row['box']:g} d", (row["cpu_s"], row[f"{q}_error"]), fontsize=7, xytext=(3, 3),
                         textcoords="offset points")
         ax.set(xlabel="DEM CPU s to t_max", title=comparison.NORMS.get(q, q), ylabel=q)
+        # plain numbers at 1, 2 and 5 of each decade: the range is about one decade
+        ax.xaxis.set_major_locator(ticker.LogLocator(base=10, subs=(1.0, 2.0, 5.0)))
+        ax.xaxis.set_major_formatter(ticker.FuncFormatter(lambda value, _: f"{value:g}"))
+        ax.xaxis.set_minor_formatter(ticker.NullFormatter())
     axes[0].legend(fontsize=7)
     fig.suptitle(f"DEM box size: t <= {table['t_max'].iloc[0]:g}, reference {table.loc[table['reference'], 'box'].iloc[0]:g} d box")
     fig.savefig(path, dpi=120)

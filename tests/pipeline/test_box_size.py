@@ -123,3 +123,14 @@ def test_the_model_settles_a_thinner_layer_sooner():
     thin, closures = box_size.model_settling_time(scene)
     thick, _ = box_size.model_settling_time({**scene, "layer_height": 16})
     assert 0 < thin < thick < box_size.STEADY_T_END and closures["set"] == "calibrated"
+
+
+def test_each_error_carries_sqrt2_sigma_of_its_own_seed_or_of_the_largest_smaller_seeded_box():
+    row = lambda box, noise: dict(box=box, reference=box == 20, **{f"{q}_error": 0.01 for q in box_size.QUANTITIES},
+                                  **{f"{q}_seed_noise": noise for q in box_size.QUANTITIES})
+    table = box_size.with_error_uncertainty(pd.DataFrame([row(4, math.nan), row(6, 0.02), row(10, 0.01),
+                                                          row(14, math.nan), row(20, math.nan)])).set_index("box")
+    assert table.loc[6, "ycom_L_error_uncertainty"] == pytest.approx(math.sqrt(2) * 0.02)
+    assert table.loc[14, "v_x_profile_error_uncertainty"] == pytest.approx(math.sqrt(2) * 0.01)  # the 10 d box's
+    assert table.loc[20, "f_L_profile_error_uncertainty"] == 0.0
+    assert math.isnan(table.loc[4, "ycom_S_error_uncertainty"])  # smaller than any seeded box: unknown

@@ -11,7 +11,7 @@ replicas:  # the seed-to-seed noise at the 6, 8 and 10 d boxes
   box-r1.5-lnb-f0.50-b06-seed2: box-r1.5-lnb-f0.50-b06
   box-r1.5-lnb-f0.50-b08-seed2: box-r1.5-lnb-f0.50-b08
   r1.5-lnb-f0.50-reduced-seed2: r1.5-lnb-f0.50-reduced
-box_study:  # rule dem_box_size: results/validation/dem_box_size.csv and .png, from the archive
+box_study:  # rule dem_box_size: results/box_study/validation/dem_box_size.csv and .png, from the archive
   boxes:
     box-r1.5-lnb-f0.50-b06: 6
     box-r1.5-lnb-f0.50-b08: 8
@@ -20,7 +20,7 @@ box_study:  # rule dem_box_size: results/validation/dem_box_size.csv and .png, f
     box-r1.5-lnb-f0.50-b20: 20
   reference: box-r1.5-lnb-f0.50-b20
   t_max: 500
-results: results
+results: results/box_study  # its own folder: its dem_noise.csv and report are not the validation's
 dem_archive: results/validation/dem
 dem_archive_only: true
 one_way: false

@@ -52,7 +52,7 @@ properties:
   box_study:
     description: >
       DEM box-size study (rule dem_box_size): one scene's DEM at several box sizes, each
-      compared with the largest up to t_max, beside its seed noise (results/validation/dem_box_size.csv)
+      compared with the largest up to t_max, beside its seed noise (<results>/validation/dem_box_size.csv; the study's config writes results/box_study/)
     type: object
     properties:
       boxes:
@@ -66,9 +66,10 @@ properties:
     additionalProperties: false
   finite_size_table:
     description: >
-      a committed box-size table (rule dem_box_size, results/validation/dem_box_size.csv):
+      a committed box-size table (rule dem_box_size, results/box_study/validation/dem_box_size.csv):
       the validation table states each scene's DEM finite-size error from it, and the DEM
-      noise band of the validation becomes the seed noise and that error combined
+      noise band of the validation becomes the seed noise and that error combined; relative
+      to the repository
     type: string
   replicas:
     description: >

@@ -3,7 +3,8 @@ import logging
 
 from chute_core.contract import write_text_atomically
 from chute_core.yamlfile import load_yaml
-from chute_workflow.box_size import figure, model_settling_time, recommended_box, study, with_cost_to_steady
+from chute_workflow.box_size import (figure, model_settling_time, recommended_box, study, with_cost_to_steady,
+                                     with_error_uncertainty)
 
 if __name__ == "__main__":
     logging.basicConfig(filename=snakemake.log[0], level=logging.INFO)
@@ -24,6 +25,6 @@ if __name__ == "__main__":
     t_steady, closures = model_settling_time(load_yaml(inputs.reference_scene))
     logging.info("model settles the reference scene at t = %.0f (closure set %s, form %s)", t_steady,
                  closures.get("set"), closures.get("form"))
-    table = with_cost_to_steady(table, t_steady)
+    table = with_error_uncertainty(with_cost_to_steady(table, t_steady))
     write_text_atomically(snakemake.output.table, table.to_csv(index=False, float_format="%.6g"))
     figure(table, snakemake.output.figure)
