@@ -217,6 +217,19 @@ class Plan:
         if set(self.training_scenes) & set(self.replicas):
             raise PlanError(f"config 'calibration.training': {sorted(set(self.training_scenes) & set(self.replicas))} "
                             "are replicas (config 'replicas'): a replica measures DEM noise and is never fitted on")
+        # The box-size study's committed table (finite_size_table, relative to the repository):
+        # each scene's finite-size error in the validation table, its figure in the report.
+        self.finite_size_table = None
+        if config.get("finite_size_table"):
+            if config.get("box_study"):
+                raise PlanError("config: 'finite_size_table' reads a finished box study, 'box_study' makes one; "
+                                "a run does one of the two (workflow/config/dem_box_size.yaml makes it)")
+            table = self.repo / config["finite_size_table"]
+            if not table.is_file() or not table.with_suffix(".png").is_file():
+                raise PlanError(f"config 'finite_size_table': {config['finite_size_table']} (and its .png) must exist: "
+                                "rule dem_box_size makes them (snakemake --cores 1 --configfile "
+                                "workflow/config/dem_box_size.yaml), or leave the key out")
+            self.finite_size_table = os.path.relpath(table, self.cwd)
         self.to_archive = [name for name in self.dem_scenes if self.archive and name not in self.archived]
         # Replica pairs whose two DEM runs are both in this run (dem_archive_only may leave one out).
         self.seed_pairs = {replica: reference for replica, reference in self.replicas.items()
@@ -396,6 +409,9 @@ class Plan:
             files["dem_noise"] = f"{results}/validation/dem_noise.csv"
         if self.rheology_scenes and self.mixture_diffusion_scenes():
             files["mixture_diffusivity"] = f"{results}/validation/mixture_diffusivity.csv"
+        if self.finite_size_table:
+            files["box_size_table"] = self.finite_size_table
+            files["box_size_figure"] = str(Path(self.finite_size_table).with_suffix(".png"))
         if self.rheology_scenes and self.mixture_dem_scenes:
             files["solids_fraction_table"] = f"{results}/validation/solids_fraction_check.csv"
             files["solids_fraction_figure"] = f"{results}/validation/solids_fraction_check.png"

@@ -50,11 +50,14 @@ def test_report_sections(tmp_path):
                                            "frozen_from_measurement": ["a"]}))
     validation = {"rheology_figure": png(tmp_path / "rheology.png"), "rheology_table": str(runtime),
                   "calibration": str(calibration), "validation_table": str(metrics), "dem_noise": str(runtime),
-                  "solids_fraction_figure": png(tmp_path / "sfc.png"), "solids_fraction_table": str(runtime)}
+                  "solids_fraction_figure": png(tmp_path / "sfc.png"), "solids_fraction_table": str(runtime),
+                  "box_size_figure": png(tmp_path / "box.png"), "box_size_table": str(runtime)}
     out = tmp_path / "report.html"
     html_report.main(metrics, runtime, png(tmp_path / "evr.png"), figures, REPO / "workflow/report", out, validation)
     text = out.read_text()
-    assert text.count("<img") == 2 + 1 + 1 + 1  # scene figures, error vs runtime, rheology, solids fraction
+    # scene figures, error vs runtime, rheology, solids fraction, box size
+    assert text.count("<img") == 2 + 1 + 1 + 1 + 1
+    assert "DEM box size" in text
     assert "Seed-to-seed DEM noise" in text and "g(f_L)" in text
     assert "Scene s1" in text and "0.0123" in text
     assert "Training scenes: s1" in text and "c = 1.7" in text and "frozen from DEM measurement: a" in text

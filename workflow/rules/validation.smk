@@ -36,12 +36,7 @@ PACKAGED_OUTPUTS = [CLOSURE_SET] if WRITES_CLOSURE_SET else []
 
 
 # The box-size study's table, committed (config finite_size_table): each scene's finite-size error.
-# Relative to the repository, like dem_archive: a run in another working directory reads the same table.
-FINITE_SIZE_TABLE = os.path.relpath(REPO / config["finite_size_table"]) if config.get("finite_size_table") else None
-if FINITE_SIZE_TABLE and not Path(FINITE_SIZE_TABLE).is_file():
-    raise WorkflowError(
-        f"config finite_size_table: {FINITE_SIZE_TABLE} does not exist; it is made by rule dem_box_size "
-        "(snakemake --cores 1 --configfile workflow/config/dem_box_size.yaml), or leave the key out")
+FINITE_SIZE_TABLE = PLAN.finite_size_table
 
 
 rule calibrate:

@@ -51,8 +51,8 @@ def wide_metrics(metrics: pd.DataFrame) -> pd.DataFrame:
 
 
 def validation_section(files: dict, report_dir: Path) -> list:
-    """Rheology check, solids-fraction check, calibration, validation table and seed-to-seed
-    DEM noise, where this config made them."""
+    """Rheology check, solids-fraction check, calibration, validation table, seed-to-seed DEM
+    noise and the DEM box-size study, where this config made or names them."""
     parts = []
     if "rheology_figure" in files:
         parts += ["<h2>DEM rheology against the published one</h2>", caption(report_dir, "rheology_fit"),
@@ -75,6 +75,9 @@ def validation_section(files: dict, report_dir: Path) -> list:
                   caption(report_dir, "ycom_summary"), image(files["ycom_summary"])]
     if "dem_noise" in files:
         parts += ["<h2>Seed-to-seed DEM noise</h2>", caption(report_dir, "dem_noise"), table(files["dem_noise"])]
+    if "box_size_figure" in files:
+        parts += ["<h2>DEM box size: what a smaller box costs in accuracy</h2>", caption(report_dir, "dem_box_size"),
+                  image(files["box_size_figure"]), table(files["box_size_table"])]
     return parts
 
 
@@ -121,7 +124,8 @@ def main(metrics_csv, runtime_csv, runtime_png, figures, report_dir, out, valida
 
 if __name__ == "__main__":
     validation_keys = ("rheology_table", "rheology_figure", "calibration", "validation_table", "dem_noise",
-                       "solids_fraction_table", "solids_fraction_figure", "ycom_summary")
+                       "solids_fraction_table", "solids_fraction_figure", "ycom_summary", "box_size_table",
+                       "box_size_figure")
     main(snakemake.input.metrics, snakemake.input.table, snakemake.input.figure, snakemake.input.figures,
          snakemake.params.report_dir, snakemake.output[0],
          {key: snakemake.input[key] for key in validation_keys if key in snakemake.input.keys()})
