@@ -28,7 +28,7 @@ import pandas as pd
 import yaml
 from scipy.optimize import curve_fit
 
-from chute_core.scene import load_scene
+from chute_core.scene import load_scene, scene_file_path
 from continuum.dilatancy import g_of_f
 from continuum.parameters import parameters_for
 
@@ -92,6 +92,9 @@ def prepare(scene_path, initial_csv, dem_profiles=None, dem_run=None, closures=N
             logging.info("the scene names its own %s: %r (not %r)", key, raw[key], value)
         elif value:
             raw[key] = value
+    if raw.get("closures") not in (None, "paper", "calibrated"):
+        # a calibration file the scene names beside itself: the prepared scene lives elsewhere
+        raw["closures"] = str(scene_file_path(raw["closures"], Path(scene_path).parent))
     if params:
         raw["params"] = {**params, **(raw.get("params") or {})}
     # the closures and params the model will run with (rest_heights uses phi_max, a0, a1)

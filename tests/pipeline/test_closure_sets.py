@@ -73,6 +73,14 @@ def test_every_model_run_of_a_calibrating_config_uses_that_calibration(tmp_path)
     assert (params.c, params.a, params.b) == (2.0, 0.05, continuum.parameters.Parameters().b)
     path.write_text(yaml.safe_dump(dict(scene, closures="paper")))
     assert prepare(path, tmp_path / "initial.csv", closures=str(calibration))[0]["closures"] == "paper"
+    # a calibration the scene names beside itself still resolves once the prepared scene is elsewhere
+    (tmp_path / "scenes").mkdir()
+    (tmp_path / "scenes" / "own.yaml").write_text(calibration.read_text())
+    beside = tmp_path / "scenes" / "s.yaml"
+    beside.write_text(yaml.safe_dump(dict(scene, closures="own.yaml")))
+    raw, _ = prepare(beside, tmp_path / "initial.csv")
+    assert Path(raw["closures"]) == tmp_path / "scenes" / "own.yaml"
+    assert continuum.parameters.parameters_for(continuum.load_scene(raw)).a == 0.05
 
 
 def test_report_names_each_model_runs_closure_set(tmp_path):
