@@ -113,3 +113,16 @@ def test_finite_size_error_of_the_scenes_box_widens_the_dem_band():
     assert table.loc["ten", "ycom_dem_band"] == pytest.approx(0.01)  # hypot(0.006, 0.008)
     assert table.loc["twenty", "ycom_box_error"] == 0.0 and table.loc["twenty", "ycom_dem_band"] == pytest.approx(0.006)
     assert np.isnan(table.loc["four", "ycom_box_error"]) and np.isnan(table.loc["mono", "ycom_box_error"])
+
+
+def test_a_scene_without_its_own_pair_takes_the_pair_at_the_nearest_size_ratio():
+    values = {"ycom_L": (0.004, 0, 0, 1), "ycom_S": (0.006, 0, 0, 1), "f_L_profile": (0.03, 0, 0, 1),
+              "v_x_profile": (0.02, 0, 0, 1), "v_avg": (0.01, 0, 0, 1)}
+    louder = {q: (2 * v[0], *v[1:]) for q, v in values.items()}
+    noise = pd.DataFrame(dem_noise.noise_rows("low", "low-seed2", values) + dem_noise.noise_rows("high", "high-seed2", louder))
+    ratios = {"low": 1.5, "low-seed2": 1.5, "high": 3.0, "high-seed2": 3.0, "r2": 2.0, "r2.5": 2.5}
+    assert validation_table.noise_pair("r2", noise, ratios) == ("low", "low-seed2")
+    assert validation_table.noise_pair("r2.5", noise, ratios) == ("high", "high-seed2")
+    assert validation_table.noise_pair("high-seed2", noise, ratios) == ("high", "high-seed2")
+    assert validation_table.seed_noise_columns("r2.5", "held_back", noise, ratios)["ycom_seed_noise"] == 0.012
+    assert validation_table.noise_pair("r2.5", noise) == ("low", "low-seed2")  # no size ratios: the first

@@ -244,7 +244,8 @@ def test_report_renders_in_a_browser_within_the_page(chromium, tmp_path):
 
 def test_ycom_summary_has_one_panel_per_size_ratio_in_units_of_h(tmp_path):
     """Built from files as the rule gives them: the DEM ycom divided by DEM's layer height, the
-    model moved into DEM coordinates by its alignment, the seed noise as the band."""
+    model moved into DEM coordinates by its alignment (its band too), DEM's uncertainty from the
+    validation table as its band."""
     summary = workflow_script("ycom_summary")
     files = {key: [] for key in ("dem_ts", "dem_prof", "model_ts", "alignment")}
     t = np.arange(0.0, 101.0, 2.0)
@@ -260,14 +261,20 @@ def test_ycom_summary_has_one_panel_per_size_ratio_in_units_of_h(tmp_path):
         (folder / "alignment.json").write_text('{"base_offset": 0.5}')
         for key in files:
             files[key].append(str(folder / f"{key}.{'json' if key == 'alignment' else 'csv'}"))
+    # the model band of the r = 3 scene, in the model's coordinates like its series
+    (tmp_path / "big" / "continuum").mkdir(parents=True)
+    pd.DataFrame({"t": t, "ycom_L_low": 3.0, "ycom_L_high": 3.2, "ycom_S_low": 8.0, "ycom_S_high": 8.1}).to_csv(
+        tmp_path / "big" / "continuum" / "ycom_band.csv", index=False)
     rows = summary.load_rows(["big", "small"], [3.0, 1.5], files["dem_ts"], files["dem_prof"], files["model_ts"],
-                             files["alignment"])
+                             files["alignment"], [str(tmp_path / "big" / "continuum" / "ycom_band.csv")])
     assert [row["size_ratio"] for row in rows] == [1.5, 3.0]
     assert rows[0]["height"] == pytest.approx(10.0, abs=0.5) and rows[1]["height"] == pytest.approx(12.0, abs=0.5)
     assert (rows[0]["model"]["ycom_L"] - rows[0]["dem"]["ycom_L"]).iloc[0] == pytest.approx(0.0)  # offset applied
-    pd.DataFrame({"quantity": ["ycom_L", "ycom_S", "f_L_profile"], "dem_noise": [0.004, 0.006, 0.05]}).to_csv(
-        tmp_path / "noise.csv", index=False)
-    noise = summary.seed_noise(tmp_path / "noise.csv")
-    assert noise == {"ycom_L": 0.004, "ycom_S": 0.006}
-    summary.figure(rows, noise, tmp_path / "summary.png")
+    assert rows[0]["model_band"] is None and rows[1]["model_band"]["ycom_L_high"].iloc[0] == pytest.approx(3.7)
+    # DEM's band: seed noise and finite-size error combined where the table has both, else the seed noise
+    pd.DataFrame({"scene": ["big", "small", "mono"], "ycom_seed_noise": [0.006, 0.004, np.nan],
+                  "ycom_dem_band": [0.01, np.nan, np.nan]}).to_csv(tmp_path / "table.csv", index=False)
+    bands = summary.dem_bands(tmp_path / "table.csv")
+    assert bands == {"big": 0.01, "small": 0.004}
+    summary.figure(rows, bands, tmp_path / "summary.png")
     assert plt.imread(tmp_path / "summary.png").shape[1] > 1.8 * plt.imread(tmp_path / "summary.png").shape[0]

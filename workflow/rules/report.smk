@@ -23,7 +23,10 @@ if YCOM_SUMMARY:
             dem_profiles=[dem_file(n, "profiles.csv") for n in YCOM_SUMMARY.values()],
             model_timeseries=[f"{RESULTS}/{n}/continuum/timeseries.csv" for n in YCOM_SUMMARY.values()],
             alignment=[f"{RESULTS}/{n}/continuum/alignment.json" for n in YCOM_SUMMARY.values()],
-            **({"dem_noise": validation_outputs()["dem_noise"]} if "dem_noise" in validation_outputs() else {}),
+            # each scene's DEM band (seed noise and finite-size error) and the model's band
+            validation_table=validation_outputs()["validation_table"],
+            model_band=[PLAN.model_band_input(n).get("model_band") for n in YCOM_SUMMARY.values()
+                        if PLAN.model_band_input(n)],
         output:
             report(f"{RESULTS}/validation/ycom_summary.png", caption="../report/ycom_summary.rst", category="Validation"),
         params:

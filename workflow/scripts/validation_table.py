@@ -11,9 +11,9 @@ neither species can hide behind the other; the goal for held-back scenes is ycom
 reported as is.
 *_dem_noise is one run's window-to-window scatter (a lower bound); *_seed_noise is the
 seed-to-seed noise of one run (dem_noise.csv: RMS difference of two seeds / sqrt(2)) of the
-pair named in seed_noise_from: the scene's own pair where it has one, else the first pair
-measured, applied to the other mixtures as an estimate; empty for checks and where no pair
-was measured.
+pair named in seed_noise_from: the scene's own pair where it has one, else the pair measured
+at the nearest size ratio, applied as an estimate; empty for checks and where no pair was
+measured.
 *_box_error is the finite-size error of the scene's DEM box where the config names a box-size
 table (finite_size_table; rule dem_box_size): the difference of a run in that box from one in the
 study's largest box, in the same norms (ycom: the larger species), measured on the training
@@ -49,18 +49,23 @@ def worse_species(*values: float) -> float:
     return max(known) if known else float("nan")
 
 
-def noise_pair(scene: str, noise: pd.DataFrame):
+def noise_pair(scene: str, noise: pd.DataFrame, size_ratios: dict | None = None):
     """The measured (reference, replica) pair whose seed noise stands beside a scene: its own
-    pair, else the first measured; None where none was measured."""
+    pair, else the one measured at the nearest size ratio (the noise grows with r: fewer, larger
+    spheres), the first measured on a tie or without size ratios; None where none was measured."""
     measured = noise.dropna(subset=["dem_noise"])
     pairs = list(dict.fromkeys(zip(measured["reference"], measured["replica"])))
     own = [pair for pair in pairs if scene in pair]
-    return (own or pairs or [None])[0]
+    if own or not pairs:
+        return (own or [None])[0]
+    if size_ratios and scene in size_ratios and all(reference in size_ratios for reference, _ in pairs):
+        return min(pairs, key=lambda pair: abs(size_ratios[pair[0]] - size_ratios[scene]))
+    return pairs[0]
 
 
-def seed_noise_columns(scene: str, role: str, noise: pd.DataFrame) -> dict:
+def seed_noise_columns(scene: str, role: str, noise: pd.DataFrame, size_ratios: dict | None = None) -> dict:
     """The seed noise beside one scene's errors (ycom: the larger species), and its pair."""
-    pair = noise_pair(scene, noise) if role != "check" else None
+    pair = noise_pair(scene, noise, size_ratios) if role != "check" else None
     if pair is None:
         return {"seed_noise_from": "", **{column: np.nan for column in SEED_NOISE_COLUMNS}}
     values = noise[(noise["reference"] == pair[0]) & (noise["replica"] == pair[1])].set_index("quantity")["dem_noise"]
@@ -109,7 +114,7 @@ def validation_table(metrics: pd.DataFrame, roles: dict, size_ratios: dict, nois
         two_way = group[group["model"] == "continuum"].iloc[0]
         ycom = worse_species(value("continuum", "ycom_L"), value("continuum", "ycom_S"))
         role = roles[scene]
-        seed = seed_noise_columns(scene, role, noise)
+        seed = seed_noise_columns(scene, role, noise, size_ratios)
         goal = goal_of(size_ratios[scene]) if role == "held_back" else None
         finite_size = finite_size_columns(two_way["dem_box"], role, boxes)
         rows.append(dict(
