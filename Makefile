@@ -11,10 +11,12 @@ export PATH := $(abspath $(VENV))/bin:$(PATH)
 .PHONY: run test report docs validation validation-docs bench
 
 $(VENV)/.installed: requirements.txt pyproject.toml
+	@echo "chute-seg: creating $(VENV) and installing the pinned dependencies (requirements.txt; LAMMPS, snakemake, scipy...): a few minutes, once"
 	python3 -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
 	$(PY) -m pip install --quiet -r requirements.txt
 	$(PY) -m pip install --quiet --no-deps -e .
+	@echo "chute-seg: $(VENV) ready"
 	touch $@
 
 run: $(VENV)/.installed
@@ -26,9 +28,12 @@ docs: $(VENV)/.installed
 	$(CHECK)
 	$(VENV)/bin/snakemake --cores $(CORES) docs
 
-# The validation campaign from the committed DEM archive (README "Validation campaign"), then
-# its README tables and figures from what it wrote.
+# The validation campaign from the committed DEM archive (README "Validation campaign"): the
+# box-size study first (its table widens the validation's DEM noise), then the validation, then
+# the README tables and figures from what they wrote.
 validation: $(VENV)/.installed
+	$(CHECK) workflow/config/dem_box_size.yaml
+	$(VENV)/bin/snakemake --cores $(CORES) --configfile workflow/config/dem_box_size.yaml
 	$(CHECK) workflow/config/validation.yaml
 	$(VENV)/bin/snakemake --cores $(CORES) --configfile workflow/config/validation.yaml
 	$(MAKE) validation-docs
