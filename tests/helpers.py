@@ -28,3 +28,23 @@ def run_snakemake(*args, workdir: Path | None = None, check=True, timeout=900):
     if check and done.returncode != 0:
         raise AssertionError(f"snakemake {' '.join(args)} failed:\n{done.stdout[-4000:]}\n{done.stderr[-4000:]}")
     return done
+
+
+CHROMIUM_FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
+                  "--disable-component-update", "--disable-sync", "--no-first-run", "--hide-scrollbars"]
+
+
+def assert_renders_within_the_page(chromium, html, tmp_path):
+    """The report as a browser draws it (a 1280 x 1600 screenshot): not blank at the top, and
+    nothing wider than the centred 1100 px page (a wide table scrolls inside it)."""
+    import matplotlib.pyplot as plt
+
+    shot = tmp_path / "shot.png"
+    subprocess.run([chromium, *CHROMIUM_FLAGS, f"--user-data-dir={tmp_path / 'profile'}", "--window-size=1280,1600",
+                    f"--screenshot={shot}", Path(html).resolve().as_uri()], capture_output=True, timeout=180, check=True)
+    image = plt.imread(shot)[..., :3]
+    assert image.shape[:2] == (1600, 1280)
+    ink = (image < 0.9).any(axis=2)  # anything drawn that is not near-white
+    assert ink[:400].mean() > 0.01, "the top of the report is blank"
+    # the page is 1100 px wide, centred: a table wider than that would reach the last 90 px
+    assert not ink[:, -80:].any(), "something runs past the right edge of the page"

@@ -10,7 +10,7 @@ import pytest
 import yaml
 
 from chute_core.contract import DEM_PROFILE_COLUMNS, PROFILE_COLUMNS, TIMESERIES_COLUMNS
-from tests.helpers import REPO, run_snakemake
+from tests.helpers import REPO, assert_renders_within_the_page, run_snakemake
 
 pytestmark = [pytest.mark.pipeline, pytest.mark.lammps]
 CONFIG = REPO / "workflow/config/ci.yaml"
@@ -143,6 +143,11 @@ def test_metrics_and_report(results):
                 assert not path.exists()
             else:
                 assert path.stat().st_size > 5000
+
+
+def test_the_real_report_renders_in_a_browser_within_the_page(results, chromium, tmp_path):
+    """The report this run wrote, every scene's figures and the wide metrics table in it."""
+    assert_renders_within_the_page(chromium, results / "report/report.html", tmp_path)
 
 
 def test_archived_dem_is_read_not_rerun(results, tmp_path):

@@ -15,7 +15,7 @@ import pandas as pd  # noqa: E402
 import pytest  # noqa: E402
 import yaml  # noqa: E402
 
-from tests.helpers import REPO, workflow_script  # noqa: E402
+from tests.helpers import REPO, assert_renders_within_the_page, workflow_script  # noqa: E402
 
 
 def workflow_script_at(path):
@@ -203,25 +203,6 @@ def test_a_failed_run_names_each_failed_jobs_log(tmp_path):
     assert console.failure_text([tmp_path / "none.log"]).splitlines()[0] == "chute-seg: the run failed"
 
 
-CHROMIUM_FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
-                  "--disable-component-update", "--disable-sync", "--no-first-run", "--hide-scrollbars"]
-
-
-@pytest.fixture(scope="module")
-def chromium():
-    """Debian's chromium, installed where missing (as root with apt-get), else skipped."""
-    import os
-    import shutil
-    found = shutil.which("chromium")
-    if not found and os.geteuid() == 0 and shutil.which("apt-get"):
-        subprocess.run(["apt-get", "install", "-y", "-q", "--no-install-recommends", "chromium"],
-                       capture_output=True, env=dict(os.environ, DEBIAN_FRONTEND="noninteractive"), timeout=900)
-        found = shutil.which("chromium")
-    if not found:
-        pytest.skip("no chromium, and it cannot be installed here (needs root and apt-get)")
-    return found
-
-
 def test_report_renders_in_a_browser_within_the_page(chromium, tmp_path):
     """The report as a browser draws it: the wide metrics table scrolls inside the page instead
     of pushing it wider than the window, and the page is not blank."""
@@ -231,15 +212,7 @@ def test_report_renders_in_a_browser_within_the_page(chromium, tmp_path):
     figures = [png(tmp_path / "mix" / "figures" / f"{name}.png") for name in ("ycom", "f_L_profiles")]
     out = tmp_path / "report.html"
     html_report.main(tmp_path / "metrics.csv", runtime, png(tmp_path / "evr.png"), figures, REPO / "workflow/report", out)
-    shot = tmp_path / "shot.png"
-    subprocess.run([chromium, *CHROMIUM_FLAGS, f"--user-data-dir={tmp_path / 'profile'}", "--window-size=1280,1600",
-                    f"--screenshot={shot}", out.as_uri()], capture_output=True, timeout=180, check=True)
-    image = plt.imread(shot)[..., :3]
-    assert image.shape[:2] == (1600, 1280)
-    ink = (image < 0.9).any(axis=2)  # anything drawn that is not near-white
-    assert ink[:400].mean() > 0.01, "the top of the report is blank"
-    # the page is 1100 px wide, centred: a table wider than that would reach the last 90 px
-    assert not ink[:, -80:].any(), "something runs past the right edge of the page"
+    assert_renders_within_the_page(chromium, out, tmp_path)
 
 
 def test_ycom_summary_has_one_panel_per_size_ratio_in_units_of_h(tmp_path):
