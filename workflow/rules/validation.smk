@@ -81,11 +81,10 @@ if WRITES_CLOSURE_SET:
             CLOSURE_SET,
         log:
             f"{RESULTS}/validation/logs/package_closure_set.log",
-        run:
-            from chute_core.contract import write_text_atomically
-            from chute_workflow.closure_set import closure_set_text
-
-            write_text_atomically(output[0], closure_set_text(Path(input[0]).read_text(), input[0]))
+        # a command, not a run: block, which Snakemake executes in a second Snakemake process
+        # that plans the calibration again (seen: it reran the 12-minute calibrate job)
+        shell:
+            "python -m chute_workflow.closure_set {input} {output} > {log} 2>&1"
 
 
 rule model_band:
