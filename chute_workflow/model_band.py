@@ -11,7 +11,10 @@ uncertainty.<name>.std_jackknife) and keep the correlation of the constants betw
 which a box of +-1 sigma corners would lose. The model runs once with each; the band is the
 envelope of their ycom (min and max at each output time), in the model's coordinates like its
 timeseries.csv. With three training scenes it is three runs: a band of about one standard
-error, from the constants alone (not the DEM noise, not the model's structural error).
+error, from the constants alone (not the DEM noise, not the model's structural error). A
+pseudo-fit outside the box the calibration searched (chute_workflow.calibration_search; for k,
+1 + k f_L > 0 needs k > -1) is held at that bound: the band never runs the model where the
+fits could not go.
 """
 from __future__ import annotations
 
@@ -22,13 +25,14 @@ import numpy as np
 import pandas as pd
 
 from chute_core.yamlfile import load_yaml
+from chute_workflow.calibration_search import bounds
 
 SPECIES_COLUMNS = ("ycom_L", "ycom_S")
 
 
 def pseudo_fits(calibration: dict) -> list[dict[str, float]]:
-    """The jackknife pseudo-fits of the fitted constants; empty where the calibration has no
-    leave-one-out fits (a single training scene)."""
+    """The jackknife pseudo-fits of the fitted constants, each inside the calibration's search
+    box; empty where the calibration has no leave-one-out fits (a single training scene)."""
     folds = list((calibration.get("uncertainty") or {}).get("leave_one_out", {}).values())
     names = list(calibration.get("fitted") or [])
     if len(folds) < 2 or not names:
@@ -36,7 +40,7 @@ def pseudo_fits(calibration: dict) -> list[dict[str, float]]:
     best = calibration["params"]
     means = {n: float(np.mean([fold[n] for fold in folds])) for n in names}
     scale = math.sqrt(len(folds) - 1)
-    return [{n: float(best[n] + scale * (fold[n] - means[n])) for n in names} for fold in folds]
+    return [{n: float(np.clip(best[n] + scale * (fold[n] - means[n]), *bounds(n))) for n in names} for fold in folds]
 
 
 def ycom_band(scene_path, calibration_path) -> pd.DataFrame:

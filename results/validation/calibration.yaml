@@ -27,6 +27,16 @@ uncertainty:
   k:
     std_curvature: 0.004180741603483143
     std_jackknife: 0.09977440579860097
+  leave_one_out:
+    r1.5-lnb-f0.50-reduced:
+      c: 0.5448818467808492
+      k: -0.9899999999983435
+    steady-r2-mixed-f0.50-h14:
+      c: 0.5915688429020334
+      k: -0.9899995396389762
+    steady-r3-mixed-f0.50-h16:
+      c: 0.6424701066216509
+      k: -0.8403381611212895
 selection:
   rule: lowest leave-one-out cross-validation score within the training scenes (RMS
     of the left-out scene's ycom change error / h); held-back scenes never enter
@@ -92,5 +102,5 @@ provenance:
       std_error: 0.00121491
       n_points: 86
       angles_deg: 22 23 24 25 26 27 28
-  date: '2026-12-16T18:51:59Z'
-  commit: 61c5a28020fd483ec4718325430c609cf7405953-dirty
+  date: '2026-12-16T22:11:39Z'
+  commit: d1bb244585d45c664871a2a57ba4c7779dff7927

@@ -17,17 +17,20 @@ def calibration(folds, best):
 
 
 def test_pseudo_fits_spread_by_the_jackknife_error_and_keep_the_correlation():
-    folds = [{"c": 0.60, "k": -0.90}, {"c": 0.55, "k": -1.00}, {"c": 0.62, "k": -0.95}]
-    fits = model_band.pseudo_fits(calibration(folds, {"c": 0.58, "k": -0.97}))
+    folds = [{"c": 0.60, "k": -0.50}, {"c": 0.55, "k": -0.70}, {"c": 0.62, "k": -0.55}]
+    fits = model_band.pseudo_fits(calibration(folds, {"c": 0.58, "k": -0.6}))
     for name in ("c", "k"):
         values = np.array([f[name] for f in folds])
         jackknife = math.sqrt((len(values) - 1) / len(values) * np.sum((values - values.mean()) ** 2))
-        spread = math.sqrt(np.mean([(f[name] - {"c": 0.58, "k": -0.97}[name]) ** 2 for f in fits]))
+        spread = math.sqrt(np.mean([(f[name] - {"c": 0.58, "k": -0.6}[name]) ** 2 for f in fits]))
         assert spread == pytest.approx(jackknife, rel=1e-12)
     fold_c, fold_k = [f["c"] for f in folds], [f["k"] for f in folds]
     fit_c, fit_k = [f["c"] for f in fits], [f["k"] for f in fits]
     assert np.corrcoef(fit_c, fit_k)[0, 1] == pytest.approx(np.corrcoef(fold_c, fold_k)[0, 1], rel=1e-9)
     assert model_band.pseudo_fits(calibration(folds[:1], {"c": 0.58, "k": -0.97})) == []
+    # a pseudo-fit beyond the searched box (k <= -1 would make 1 + k f_L negative) stays on its bound
+    near_bound = [{"c": 0.58, "k": -0.99}, {"c": 0.58, "k": -0.99}, {"c": 0.58, "k": -0.84}]
+    assert min(f["k"] for f in model_band.pseudo_fits(calibration(near_bound, {"c": 0.58, "k": -0.976}))) == -0.99
 
 
 def scene_files(tmp_path, folds, best):

@@ -45,6 +45,7 @@ import yaml
 from scipy.optimize import least_squares
 
 from chute_core.contract import write_text_atomically
+from chute_workflow.calibration_search import SEARCH, to_params
 from chute_workflow.closure_set import closure_set_text
 from chute_workflow.comparison import layer_height, series_on_dem_times
 from chute_workflow.model_scene import prepare
@@ -117,22 +118,8 @@ def ycom_change_error(model_series, dem_series, height):
     return float(np.sum(change_residuals(model_series, dem_series, height) ** 2))
 
 
-# Where each fitted constant is searched, in search coordinates (c as ln c: positive and
-# scale-free), from where, and its bounds: the forms' own ranges (chute_core/fields.py).
-SEARCH = {
-    "c": (math.log(3.0), (math.log(0.05), math.log(100.0))),
-    "k": (0.0, (-0.99, 20.0)),  # k > -1 keeps 1 + k f_L > 0
-    "q": (0.0, (-3.0, 3.0)),
-    "ell": (0.5, (0.0, 20.0)),
-    "n_phi": (1.0, (0.0, 20.0)),
-}
 BASE_CLOSURES = "paper"  # what is neither fitted nor frozen: never an earlier calibration
 FAILED_RESIDUAL = 1.0  # a failed model run scores as a ycom change error of a whole layer height
-
-
-def to_params(x, names):
-    """Search vector -> parameters."""
-    return {name: float(math.exp(v)) if name == "c" else float(v) for name, v in zip(names, x)}
 
 
 class Evaluator:

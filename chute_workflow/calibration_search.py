@@ -1,0 +1,27 @@
+"""Where the calibration (workflow/scripts/calibrate.py) searches each fitted constant: the
+start and the bounds, in search coordinates (c as ln c: positive and scale-free), within the
+forms' own ranges (continuum/parameters.py). The model band (model_band.py) keeps its
+pseudo-fits inside the same box.
+"""
+from __future__ import annotations
+
+import math
+
+SEARCH = {
+    "c": (math.log(3.0), (math.log(0.05), math.log(100.0))),
+    "k": (0.0, (-0.99, 20.0)),  # k > -1 keeps 1 + k f_L > 0
+    "q": (0.0, (-3.0, 3.0)),
+    "ell": (0.5, (0.0, 20.0)),
+    "n_phi": (1.0, (0.0, 20.0)),
+}
+
+
+def to_params(x, names) -> dict[str, float]:
+    """Search vector -> parameters."""
+    return {name: float(math.exp(v)) if name == "c" else float(v) for name, v in zip(names, x)}
+
+
+def bounds(name: str) -> tuple[float, float]:
+    """The bounds of one constant in its own units."""
+    low, high = SEARCH[name][1]
+    return (math.exp(low), math.exp(high)) if name == "c" else (low, high)
