@@ -28,6 +28,8 @@ NOISE_TABLE = VALIDATION / "dem_noise.csv"
 SOLIDS_TABLE = VALIDATION / "solids_fraction_check.csv"
 CALIBRATION = VALIDATION / "calibration.yaml"
 CLOSURE_SET = ROOT / "continuum/closure_sets/calibrated.yaml"
+BOX_TABLE = ROOT / "results/box_study/validation/dem_box_size.csv"
+CORES = (1, 2, 16, 64)  # the core counts the cost of the largest box to steady state is given for
 
 SMALL_R = 2.0  # the goal 0.03 of h holds up to this size ratio (the validation table's goal column)
 F_L_NOISE_GOAL = 1.5  # issue 9: f_L profile error at most 1.5 times the DEM seed noise at r <= 2
@@ -297,6 +299,61 @@ def measured_values_markdown(closure_set: dict, fit: pd.DataFrame) -> str:
                     for _, row in checks.iterrows()) + ".")
 
 
+def _pair(row, column: str, digits: int = 4) -> str:
+    return f"{_num(row[f'ycom_L_{column}'], digits)} / {_num(row[f'ycom_S_{column}'], digits)}"
+
+
+def _duration(seconds: float) -> str:
+    return f"{seconds / 3600:.1f} h" if seconds >= 3600 else f"{seconds / 60:.0f} min"
+
+
+def box_size_markdown(boxes: pd.DataFrame) -> str:
+    """The DEM box-size study: each box's difference from the largest beside its noise and cost,
+    the recommended box, the campaign's 10 d box, the averaging window, and what the largest box
+    costs to steady state."""
+    boxes = boxes.sort_values("box")
+    reference = boxes[boxes["reference"].map(_true)].iloc[0]
+    t_max = reference["t_max"]
+    lines = [f"| box (d) | spheres | CPU s to t = {t_max:g} | ycom difference from the {reference['box']:g} d box, "
+             "large / small (of h) | ycom seed noise, large / small | f_L profile difference / seed noise | "
+             "v_x profile difference / seed noise |", "|---|---|---|---|---|---|---|"]
+    for _, row in boxes.iterrows():
+        lines.append(f"| {row['box']:g}{' (reference)' if _true(row['reference']) else ''} | {row['spheres']:.0f} | "
+                     f"{row['cpu_s']:.0f} | {_pair(row, 'error')} | {_pair(row, 'seed_noise')} | "
+                     f"{_num(row['f_L_profile_error'])} / {_num(row['f_L_profile_seed_noise'])} | "
+                     f"{_num(row['v_x_profile_error'])} / {_num(row['v_x_profile_seed_noise'])} |")
+    recommended = boxes[boxes["recommended"].map(_true)]
+    seeded = boxes[boxes["ycom_L_seed_noise"].notna()].iloc[-1]
+    if len(recommended):
+        text = (f"Recommended: the {recommended['box'].iloc[0]:g} d box, the smallest whose difference from the "
+                f"{reference['box']:g} d box is within sqrt(2) x the seed noise of the {seeded['box']:g} d box in "
+                "every quantity (two runs that differ by noise alone differ by that much).")
+    else:
+        text = (f"No box below {reference['box']:g} d is within sqrt(2) x the seed noise of the {seeded['box']:g} d "
+                "box in every quantity.")
+    quantities = (("ycom_L", "ycom large"), ("ycom_S", "ycom small"), ("f_L_profile", "f_L"), ("v_x_profile", "v_x"))
+    ratio = {name: seeded[f"{q}_error"] / seeded[f"{q}_error_uncertainty"] for q, name in quantities}
+    above = [name for name, value in ratio.items() if round(value, 2) > 1.0]
+    verdict = (f"above it in {_and(above)}: a finite-size error beyond the seed noise" if above else
+               "a finite-size error that this study cannot tell from the seed noise")
+    text += (f" The campaign's {seeded['box']:g} d box differs from the {reference['box']:g} d box by "
+             f"{value_with_error(seeded['ycom_L_error'], seeded['ycom_L_error_uncertainty'])} (large) and "
+             f"{value_with_error(seeded['ycom_S_error'], seeded['ycom_S_error_uncertainty'])} (small) of h in ycom, the "
+             "uncertainty being that noise of a difference; its differences are "
+             f"{_and(f'{value:.2f} ({name})' for name, value in ratio.items())} times it: {verdict}.")
+    windows = sorted((float(c.rsplit("_", 1)[1]), c) for c in boxes.columns if c.startswith("f_L_seed_noise_window_"))
+    text += (f" Averaging: the f_L seed noise of one {seeded['box']:g} d run falls from "
+             f"{seeded[windows[0][1]]:.3f} for windows of {windows[0][0]:g} time units to {seeded[windows[-1][1]]:.3f} "
+             f"for {windows[-1][0]:g}.")
+    per_time, to_steady = reference["cpu_s_per_time_unit"], reference["cpu_s_to_steady"]
+    walls = ", ".join(f"{_duration(to_steady / cores)} on {cores}" for cores in CORES)
+    text += (f" The calibrated model settles this layer at t = {reference['t_steady_model']:.0f}; at "
+             f"{per_time:.2f} CPU s per time unit ({reference['spheres']:.0f} spheres), the {reference['box']:g} d box "
+             f"to steady state costs {to_steady:.0f} CPU s ({to_steady / 3600:.1f} core-hours): {walls} cores at "
+             "perfect MPI scaling, a lower bound (the speed-up of MPI ranks was not measured on free cores here).")
+    return "\n".join([*lines, "", _wrap(text)])
+
+
 def _yaml(path: Path) -> dict:
     return yaml.safe_load(path.read_text())
 
@@ -311,6 +368,7 @@ BLOCKS = {
         "validation-summary": lambda: validation_summary_markdown(pd.read_csv(TABLE), _yaml(CALIBRATION)),
         "dem-noise": lambda: noise_markdown(pd.read_csv(NOISE_TABLE), pd.read_csv(TABLE)),
         "solids-fraction": lambda: solids_fraction_markdown(pd.read_csv(SOLIDS_TABLE)),
+        "box-size": lambda: box_size_markdown(pd.read_csv(BOX_TABLE)),
     },
     "docs/model.md": {
         "measured-values": lambda: measured_values_markdown(_yaml(CLOSURE_SET), pd.read_csv(RHEOLOGY_TABLE)),
