@@ -171,9 +171,17 @@ def noise_markdown(noise: pd.DataFrame, table: pd.DataFrame) -> str:
         f"the goal of {F_L_NOISE_GOAL:g} times the seed noise is {verdict} (see \"Too sharp at the free surface\" "
         f"below). The seed noise was measured on {_count(measured['reference'].nunique(), 'mixture')} and is "
         "applied to the others as an estimate.")
+    roles = table.set_index("scene")["role"]
+    reference_of = dict(zip(measured["replica"], measured["reference"]))
     for _, row in table[table["role"] == "replica"].iterrows():
-        sentences.append(f"The model run on the DEM of `{row['scene']}`, with the constants fitted on the other "
-                         f"seed, has a ycom error of {row['ycom_error']:.2g} h.")
+        reference = reference_of.get(row["scene"])
+        fitted = roles.get(reference) == "training"
+        # the replica's error beside its reference's: two seeds, one model run each
+        other = ("the constants fitted on the other seed" if fitted else
+                 f"held back, {table.set_index('scene').at[reference, 'ycom_error']:.2g} h on the other seed"
+                 if reference in roles else "")
+        sentences.append(f"The model run on the DEM of `{row['scene']}`{' (' + other + ')' if other else ''} has a "
+                         f"ycom error of {row['ycom_error']:.2g} h.")
     return _wrap(" ".join(sentences))
 
 

@@ -234,7 +234,7 @@ CLAIMS = [
     ("In the monodisperse checks the model's v_x profile is {} % off",
      lambda c: (span(c.table[c.table["role"] == "check"]["v_x_profile_error"] * 100, ".0f"),)),
     ("This is part of the f_L profile error ({} at r <= 2, against a DEM seed noise of {})",
-     lambda c: (span(held_back(tables.SMALL_R)["f_L_profile_error"], ".2f"), f"{held_back()['f_L_seed_noise'].max():.2f}")),
+     lambda c: (span(held_back(tables.SMALL_R)["f_L_profile_error"], ".2f"), f"{held_back(tables.SMALL_R)['f_L_seed_noise'].max():.2f}")),
     ("has the {} mean f_L profile error of the {} over the mixtures at r <= 2.5 in `closure_study.csv` ({}, against {} "
      "for the chosen form) but cross-validated {} on ycom", surface_bounded_f_L),
     ("by the stated criterion (the `steady` column); {} has reached its steady state", steady_paper_scenes),
