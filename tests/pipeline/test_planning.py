@@ -198,7 +198,7 @@ def test_a_new_calibration_makes_snakemake_rerun_the_default_model_runs(tmp_path
 def test_the_finite_size_table_is_read_relative_to_the_repository_and_never_beside_a_box_study(tmp_path):
     table = "results/box_study/validation/dem_box_size.csv"
     plan = Plan(config(finite_size_table=table), REPO, cwd=tmp_path, say=quiet)
-    assert Path(plan.finite_size_table).resolve() == (REPO / table).resolve()  # from another working directory
+    assert (tmp_path / plan.finite_size_table).resolve() == (REPO / table).resolve()  # relative to the working directory
     assert plan.validation_outputs()["box_size_figure"] == plan.finite_size_table.replace(".csv", ".png")
     with pytest.raises(PlanError, match="finite_size_table.*must exist"):
         Plan(config(finite_size_table="results/none.csv"), REPO, cwd=tmp_path, say=quiet)
