@@ -119,3 +119,21 @@ def test_cross_validation_finds_the_form_the_dem_was_made_with(tmp_path):
         np.sqrt((len(values) - 1) / len(values) * np.sum((values - values.mean()) ** 2)), rel=1e-6)
     # the held-out score is never better than the in-sample one
     assert forms.loc["size_ratio", "cv_score"] >= forms.loc["size_ratio", "train_score"] - 1e-9
+
+
+def test_the_one_standard_error_rule_prefers_fewer_constants_within_the_noise_of_the_cv():
+    """Two forms within one standard error of the best CV score: `lowest` keeps the best, the
+    one-standard-error rule the one with fewer constants; beyond that error neither rule moves."""
+    training = ["a", "b", "c"]
+    row = lambda form, fitted, errors: dict(form=form, fitted=fitted, cv_score=float(np.sqrt(np.mean(np.square(errors)))),
+                                            **{f"cv_{n}": e for n, e in zip(training, errors)})
+    best = row("two", "c k", [0.016, 0.021, 0.031])
+    close = row("one", "c", [0.018, 0.022, 0.032])  # 0.0249 against 0.0236 +- 0.0044
+    far = row("one_far", "c", [0.030, 0.035, 0.040])
+    se = calibrate.cv_standard_error(best, training)
+    assert se == pytest.approx(np.std(np.square([0.016, 0.021, 0.031]), ddof=1) / np.sqrt(3) / (2 * best["cv_score"]))
+    assert calibrate.choose([best, close], "lowest", training) is best
+    assert calibrate.choose([best, close], "one_standard_error", training) is close
+    assert calibrate.choose([best, far], "one_standard_error", training) is best
+    with pytest.raises(ValueError, match="calibration.selection"):
+        calibrate.choose([best], "smallest", training)

@@ -33,6 +33,9 @@ calibration:
     packing_drag: [c, n_phi]
     surface_bounded: [c, ell]
     asymmetric+size_ratio: [c, k, q]
+  # The rule this campaign was run with, fixed before its held-back scenes were seen. The next
+  # campaign (new training scenes) is to use one_standard_error, set before it runs.
+  selection: lowest
   measured_a: true
   measured_b: true
   max_evaluations: 40

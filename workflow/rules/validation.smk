@@ -52,6 +52,7 @@ rule calibrate:
         forms=lambda wildcards: CALIBRATION.get("forms", {"paper": ["c"]}),
         measured=lambda wildcards: frozen_closure_names(),
         max_evaluations=lambda wildcards: CALIBRATION.get("max_evaluations", 60),
+        selection=lambda wildcards: CALIBRATION.get("selection", "lowest"),
     log:
         f"{RESULTS}/validation/logs/calibrate.log",
     benchmark:

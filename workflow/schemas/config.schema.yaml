@@ -47,6 +47,13 @@ properties:
       measured_a: {type: boolean, default: true, description: "freeze a at its DEM-measured value (needs rheology)"}
       measured_b: {type: boolean, default: true, description: "freeze b at its DEM-measured value (needs rheology layers with dem.diffusion_from)"}
       max_evaluations: {type: integer, minimum: 4, default: 60}
+      selection:
+        description: >
+          how the form is chosen from the leave-one-out cross-validation scores: lowest (the
+          lowest score), or one_standard_error (the fewest constants among the forms within one
+          standard error of the lowest); fix it before the campaign's held-back scenes are seen
+        enum: [lowest, one_standard_error]
+        default: lowest
     required: [training]
     additionalProperties: false
   box_study:

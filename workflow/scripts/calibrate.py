@@ -206,9 +206,32 @@ def study_form(evaluator, form, names, fixed, training, max_evaluations):
     return row
 
 
-def choose(rows):
-    """The form with the lowest cross-validation score (fewest constants on a tie); with one
-    training scene there is no cross-validation and only a single form may be asked for."""
+# How the form is chosen from the cross-validation scores (config calibration.selection), fixed
+# before a campaign's held-back scenes are seen.
+SELECTION_RULES = {
+    "lowest": "lowest leave-one-out cross-validation score within the training scenes (RMS of the "
+              "left-out scene's ycom change error / h); held-back scenes never enter",
+    "one_standard_error": "fewest constants among the forms whose leave-one-out cross-validation score "
+                          "(RMS of the left-out scene's ycom change error / h) is within one standard "
+                          "error of the lowest, then the lowest score; held-back scenes never enter",
+}
+
+
+def cv_standard_error(row, training) -> float:
+    """The standard error of a form's cross-validation score, the RMS of its n left-out errors
+    e_j: by the delta method, SE = std(e_j^2) / sqrt(n) / (2 RMS)."""
+    squares = np.array([row[f"cv_{name}"] for name in training]) ** 2
+    if squares.size < 2 or not row["cv_score"] > 0:
+        return math.nan
+    return float(np.std(squares, ddof=1) / math.sqrt(squares.size) / (2.0 * row["cv_score"]))
+
+
+def choose(rows, rule="lowest", training=()):
+    """The form the rule picks from the cross-validation scores (SELECTION_RULES; fewest
+    constants on a tie); with one training scene there is no cross-validation and only a single
+    form may be asked for."""
+    if rule not in SELECTION_RULES:
+        raise ValueError(f"config calibration.selection: {rule!r} is not one of {', '.join(SELECTION_RULES)}")
     scored = [r for r in rows if math.isfinite(r["cv_score"])]
     if not scored:
         if len(rows) > 1:
@@ -216,11 +239,16 @@ def choose(rows):
                              "(leave-one-out cross-validation); config calibration.forms names "
                              f"{len(rows)} forms")
         return rows[0]
-    return min(scored, key=lambda r: (round(r["cv_score"], 6), len(r["fitted"].split())))
+    best = min(scored, key=lambda r: (round(r["cv_score"], 6), len(r["fitted"].split())))
+    if rule == "lowest":
+        return best
+    limit = best["cv_score"] + cv_standard_error(best, training)
+    within = [r for r in scored if r["cv_score"] <= limit] or [best]  # NaN error: the lowest alone
+    return min(within, key=lambda r: (len(r["fitted"].split()), r["cv_score"]))
 
 
 def main(training, fixed, out_yaml, out_trace, forms=None, max_evaluations=60, measured_from=None,
-         package=None, out_forms=None):
+         package=None, out_forms=None, selection="lowest"):
     """Fit each form of `forms` ({form: constants to fit}) on the training cases with `fixed`
     frozen, choose one by leave-one-out cross-validation within the training cases, write
     calibration.yaml (and, where `package` is (path, source), the packaged closure set), the
@@ -249,7 +277,7 @@ def main(training, fixed, out_yaml, out_trace, forms=None, max_evaluations=60, m
         evaluator = Evaluator(cases, Path(workdir) / "runs", trace)
         rows = [study_form(evaluator, form, list(names), fixed, names_of_training, max_evaluations)
                 for form, names in forms.items()]
-    chosen = choose(rows)
+    chosen = choose(rows, selection, names_of_training)
     for row in rows:
         row["chosen"] = row is chosen
         logging.info("form %s: %s", row["form"], row)
@@ -270,8 +298,7 @@ def main(training, fixed, out_yaml, out_trace, forms=None, max_evaluations=60, m
                         **({"leave_one_out": {left_out: {n: float(v) for n, v in fit.items()}
                                               for left_out, fit in chosen["leave_one_out"].items()}}
                            if chosen.get("leave_one_out") else {})},
-        "selection": {"rule": "lowest leave-one-out cross-validation score within the training scenes "
-                              "(RMS of the left-out scene's ycom change error / h); held-back scenes never enter",
+        "selection": {"rule": SELECTION_RULES[selection],
                       "cv_score": {r["form"]: float(r["cv_score"]) for r in rows}},
         "provenance": {"training_dem": {case["name"]: dem_provenance(case) for case in training},
                        "measured": measured_from or {},
@@ -298,4 +325,4 @@ if __name__ == "__main__":
     main(training, fixed, snakemake.output.calibration, snakemake.output.trace, snakemake.params.forms,
          snakemake.params.max_evaluations,
          measurement_provenance(inputs.get("rheology"), fixed, snakemake.params.rheology_layers),
-         None, snakemake.output.forms)
+         None, snakemake.output.forms, snakemake.params.selection)
