@@ -26,8 +26,11 @@ import pandas as pd
 
 from chute_core.yamlfile import load_yaml
 from chute_workflow.calibration_search import bounds
+from chute_workflow.comparison import model_in_dem_coordinates
 
 SPECIES_COLUMNS = ("ycom_L", "ycom_S")
+# how every figure draws the band around the model line, in the species' colour
+HATCH = dict(facecolor="none", hatch="////", lw=0, alpha=0.5)
 
 
 def pseudo_fits(calibration: dict) -> list[dict[str, float]]:
@@ -67,3 +70,10 @@ def ycom_band(scene_path, calibration_path) -> pd.DataFrame:
         band[f"{column}_low"] = stacked[column].min().to_numpy()
         band[f"{column}_high"] = stacked[column].max().to_numpy()
     return band
+
+
+def read_in_dem_coordinates(path, base_offset: float) -> pd.DataFrame:
+    """A ycom_band.csv with its heights moved into DEM coordinates, as the model line is
+    (chute_workflow.comparison.model_in_dem_coordinates)."""
+    band = pd.read_csv(path)
+    return model_in_dem_coordinates(band, base_offset, [c for c in band.columns if c != "t"])

@@ -10,6 +10,7 @@ from matplotlib import patches, ticker  # noqa: E402
 import pandas as pd  # noqa: E402
 
 from chute_workflow.comparison import base_offset, model_in_dem_coordinates, window_noise  # noqa: E402
+from chute_workflow.model_band import HATCH, read_in_dem_coordinates  # noqa: E402
 
 SPECIES_COLOURS = {"L": "tab:blue", "S": "tab:olive"}  # large blue, small olive (captions say so)
 MODEL_STYLES = {"continuum": ("-", "model (two-way)"), "continuum_oneway": ("--", "model (one-way, DEM v_x)")}
@@ -181,9 +182,7 @@ def model_band(files: dict):
     coordinates like the model line; None where the run has none."""
     if "model_band" not in files:
         return None
-    band = pd.read_csv(files["model_band"])
-    columns = [c for c in band.columns if c != "t"]
-    return model_in_dem_coordinates(band, base_offset(files.get("alignment")), columns)
+    return read_in_dem_coordinates(files["model_band"], base_offset(files.get("alignment")))
 
 
 def series_figure(series, columns, path, title, ylabel, replicas=(), band=None):
@@ -206,9 +205,8 @@ def series_figure(series, columns, path, title, ylabel, replicas=(), band=None):
                 style, label = MODEL_STYLES[source]
                 ax.plot(frame["t"], frame[column], style, color=colour, lw=1.4, label=f"{name} {label}")
                 if source == "continuum" and band is not None:
-                    ax.fill_between(band["t"], band[f"{column}_low"], band[f"{column}_high"], facecolor="none",
-                                    edgecolor=colour, hatch="////", lw=0, alpha=0.5,
-                                    label=f"{name} model, constants +- jackknife")
+                    ax.fill_between(band["t"], band[f"{column}_low"], band[f"{column}_high"], edgecolor=colour,
+                                    label=f"{name} model, constants +- jackknife", **HATCH)
     ax.set_xlabel(r"$t$ / $(d/g)^{1/2}$")
     ax.set_ylabel(ylabel)
     if ax.get_legend_handles_labels()[0]:

@@ -20,6 +20,7 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
 from chute_workflow.comparison import base_offset, layer_height, model_in_dem_coordinates, window_noise  # noqa: E402
+from chute_workflow.model_band import HATCH, read_in_dem_coordinates  # noqa: E402
 
 COLOURS = {"L": "tab:blue", "S": "tab:olive"}  # as in the per-scene figures
 
@@ -45,7 +46,7 @@ def panel(ax, name, size_ratio, dem, model, height, band, model_band=None):
         ax.plot(model["t"], model[column] / height, "-", color=colour, lw=1.4)
         if model_band is not None:
             ax.fill_between(model_band["t"], model_band[f"{column}_low"] / height, model_band[f"{column}_high"] / height,
-                            facecolor="none", edgecolor=colour, hatch="////", lw=0, alpha=0.5)
+                            edgecolor=colour, **HATCH)
     ax.set_title(f"r = {size_ratio:g}  ({name})", fontsize=8)
     ax.set_xlabel(r"$t$ / $(d/g)^{1/2}$")
 
@@ -78,10 +79,7 @@ def load_rows(names, size_ratios, dem_series, dem_profiles, model_series, alignm
                                                                  model_series, alignments):
         offset = base_offset(alignment)
         model = model_in_dem_coordinates(pd.read_csv(model_ts), offset, ["ycom_L", "ycom_S"])
-        band = None
-        if name in band_of:
-            band = pd.read_csv(band_of[name])
-            band = model_in_dem_coordinates(band, offset, [c for c in band.columns if c != "t"])
+        band = read_in_dem_coordinates(band_of[name], offset) if name in band_of else None
         rows.append({"name": name, "size_ratio": float(ratio), "dem": pd.read_csv(dem_ts), "model": model,
                      "height": layer_height(pd.read_csv(dem_prof)), "model_band": band})
     return sorted(rows, key=lambda row: row["size_ratio"])
