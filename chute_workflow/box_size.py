@@ -124,6 +124,12 @@ def recommended_box(table: pd.DataFrame) -> tuple[float | None, str]:
                   f"{noise_box['box']:g} d box in every quantity")
 
 
+def with_recommendation(table: pd.DataFrame) -> tuple[pd.DataFrame, str]:
+    """The table with column `recommended` (recommended_box's box), and the reason."""
+    box, why = recommended_box(table)
+    return table.assign(recommended=table["box"] == box), why
+
+
 def model_settling_time(scene: dict) -> tuple[float, dict]:
     """(t_steady, the closure record) of the model on `scene` (its DEM section dropped), run to
     STEADY_T_END; NaN where even that run is not steady."""
@@ -157,11 +163,9 @@ def with_error_uncertainty(table: pd.DataFrame) -> pd.DataFrame:
 
 
 def with_cost_to_steady(table: pd.DataFrame, t_steady: float) -> pd.DataFrame:
-    """Each box's CPU seconds per time unit and to the model's t_steady; which box is recommended."""
-    box, _ = recommended_box(table)
+    """Each box's CPU seconds per time unit and to the model's t_steady."""
     per_time = table["cpu_s"] / table["t_max"]
-    return table.assign(cpu_s_per_time_unit=per_time, t_steady_model=t_steady, cpu_s_to_steady=per_time * t_steady,
-                        recommended=table["box"] == box if box is not None else False)
+    return table.assign(cpu_s_per_time_unit=per_time, t_steady_model=t_steady, cpu_s_to_steady=per_time * t_steady)
 
 
 def figure(table: pd.DataFrame, path) -> None:

@@ -104,7 +104,7 @@ def test_the_pipeline_builds_the_study_from_the_archive_alone(tmp_path):
     assert (tmp_path / "results/validation/dem_box_size.png").stat().st_size > 10_000
 
 
-def test_cost_to_steady_scales_the_cost_per_time_unit_and_marks_the_recommended_box():
+def test_cost_to_steady_scales_the_cost_per_time_unit_and_the_recommended_box_is_marked():
     row = lambda box, error, noise, cpu: dict(box=box, reference=box == 20, cpu_s=cpu, t_max=500.0,
                                               **{f"{q}_error": error for q in box_size.QUANTITIES},
                                               **{f"{q}_seed_noise": noise for q in box_size.QUANTITIES})
@@ -112,7 +112,8 @@ def test_cost_to_steady_scales_the_cost_per_time_unit_and_marks_the_recommended_
     costed = box_size.with_cost_to_steady(table, t_steady=3000.0).set_index("box")
     assert costed.loc[20, "cpu_s_per_time_unit"] == pytest.approx(4.0)
     assert costed.loc[20, "cpu_s_to_steady"] == pytest.approx(12000.0)
-    assert list(costed["recommended"]) == [False, True, False]
+    marked, why = box_size.with_recommendation(table)
+    assert list(marked["recommended"]) == [False, True, False] and "10 d box" in why
 
 
 def test_the_model_settles_a_thinner_layer_sooner():

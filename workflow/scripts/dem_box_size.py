@@ -3,8 +3,8 @@ import logging
 
 from chute_core.contract import write_text_atomically
 from chute_core.yamlfile import load_yaml
-from chute_workflow.box_size import (figure, model_settling_time, recommended_box, study, with_cost_to_steady,
-                                     with_error_uncertainty)
+from chute_workflow.box_size import (figure, model_settling_time, study, with_cost_to_steady, with_error_uncertainty,
+                                     with_recommendation)
 
 if __name__ == "__main__":
     logging.basicConfig(filename=snakemake.log[0], level=logging.INFO)
@@ -20,8 +20,8 @@ if __name__ == "__main__":
         boxes.append(dict(scene=scene, box=float(params.study["boxes"][scene]), profiles=inputs.profiles[i],
                           timeseries=inputs.timeseries[i], run=inputs.runs[i], replica=replica))
     table = study(boxes, params.study["reference"], float(params.study["t_max"]))
-    box, why = recommended_box(table)
-    logging.info("recommended box: %s (%s)", box, why)
+    table, why = with_recommendation(table)
+    logging.info("recommended box: %s (%s)", table.loc[table["recommended"], "box"].tolist(), why)
     t_steady, closures = model_settling_time(load_yaml(inputs.reference_scene))
     logging.info("model settles the reference scene at t = %.0f (closure set %s, form %s)", t_steady,
                  closures.get("set"), closures.get("form"))
