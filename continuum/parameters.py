@@ -35,7 +35,8 @@ in its docstring):
                                      F(r) = phi [1 - c1 exp(-r/R1)][1 + c2 exp(-r/R2)]           A, B, c1, c2, R1, R2
     its form S (segregation_forms/)  paper: S = 1; asymmetric: 1 + k f_L; size_ratio: r^-q;
                                      packing_drag: (phi/phi_max)^n_phi; surface_bounded:
-                                     P / (P + phi rho_p g cos(theta) ell d_mix)                  k, q, n_phi, ell
+                                     P / (P + phi rho_p g cos(theta) ell d_mix);
+                                     percolation: 1 + k_r (r - 1) f_L                            k, q, n_phi, ell, k_r
 
 The paper set, name by name, with the source of each value:
 
@@ -59,7 +60,9 @@ The paper set, name by name, with the source of each value:
                                (segregation_forms/packing_drag.py)
     ell      0.0               NOT in the paper (ours): v_seg bounded at the free surface
                                (segregation_forms/surface_bounded.py)
-    k, q, n_phi and ell act only in their segregation form (scene key segregation_form); each
+    k_r      0.0               NOT in the paper (ours): an asymmetry growing with r, 1 + k_r (r - 1) f_L
+                               (segregation_forms/percolation.py)
+    k, q, n_phi, ell and k_r act only in their segregation form (scene key segregation_form); each
     is 0 in the paper form, and fitted only where the calibration config names the form.
     A, B     0.027, 0.028      paper (Yennemadi & Khakhar 2023), lift term of alpha
     c1, c2   20.3, 2.11        paper (Yennemadi & Khakhar 2023 refit of Jing et al. 2020 F(r))
@@ -100,6 +103,7 @@ class Parameters:
     q: float = 0.0
     n_phi: float = 0.0
     ell: float = 0.0
+    k_r: float = 0.0
     A: float = 0.027
     B: float = 0.028
     c1: float = 20.3

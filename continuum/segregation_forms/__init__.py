@@ -12,6 +12,7 @@ conservation of the upwinded flux. The forms and the parameters each one adds to
     size_ratio       S = r^(-q)          (c(r) = c r^q)      q
     packing_drag     S = (phi / phi_max)^n_phi               n_phi  (c(phi) = c (phi / phi_max)^-n_phi)
     surface_bounded  S = P / (P + phi rho_p g cos(theta) ell d_mix)   ell
+    percolation      S = 1 + k_r (r - 1) f_L                 k_r
 
 Forms combine with '+' (``asymmetric+size_ratio``): their factors multiply. A parameter of a
 form the scene does not run is refused (``check_parameters``): it would change nothing, and a
@@ -25,9 +26,9 @@ from typing import Mapping
 
 import numpy as np
 
-from . import asymmetric, packing_drag, paper, size_ratio, surface_bounded
+from . import asymmetric, packing_drag, paper, percolation, size_ratio, surface_bounded
 
-MODULES: tuple[ModuleType, ...] = (paper, asymmetric, size_ratio, packing_drag, surface_bounded)
+MODULES: tuple[ModuleType, ...] = (paper, asymmetric, size_ratio, packing_drag, surface_bounded, percolation)
 FORMS: dict[str, ModuleType] = {module.NAME: module for module in MODULES}
 DEFAULT_FORM = paper.NAME
 ALLOWED = " | ".join(FORMS) + ", or several joined by '+' (e.g. asymmetric+size_ratio)"

@@ -16,7 +16,7 @@ from continuum.solver import build_model, numerics_for
 
 # One non-neutral value per form, large enough to move the flux by tens of per cent.
 ACTIVE = {"asymmetric": {"k": 1.5}, "size_ratio": {"q": 1.0}, "packing_drag": {"n_phi": 4.0},
-          "surface_bounded": {"ell": 2.0}}
+          "surface_bounded": {"ell": 2.0}, "percolation": {"k_r": 3.0}}
 
 
 def model_of(scene_factory, form=None, **params):
@@ -56,13 +56,15 @@ def face(f, phi=0.58, pressure=1.0, d_mix=1.25):
 
 def test_each_factor_is_its_stated_equation():
     f = np.linspace(0.0, 1.0, 5)
-    p = Parameters(k=1.5, q=0.8, n_phi=3.0, ell=2.0)
+    p = Parameters(k=1.5, q=0.8, n_phi=3.0, ell=2.0, k_r=0.7)
     theta = math.radians(25)
     assert np.allclose(form_named("asymmetric").factor(face(f), 2.0, theta, p), 1 + 1.5 * f)
     assert np.allclose(form_named("size_ratio").factor(face(f), 2.0, theta, p), 2.0 ** -0.8)
     assert np.allclose(form_named("packing_drag").factor(face(f, phi=0.5), 2.0, theta, p), (0.5 / 0.59) ** 3)
     floor = 0.58 * (6 / math.pi) * math.cos(theta) * 2.0 * 1.25
     assert np.allclose(form_named("surface_bounded").factor(face(f, pressure=3.0), 2.0, theta, p), 3 / (3 + floor))
+    assert np.allclose(form_named("percolation").factor(face(f), 3.0, theta, p), 1 + 0.7 * 2.0 * f)
+    assert np.array_equal(form_named("percolation").factor(face(f), 1.0, theta, p), np.ones_like(f))  # equal spheres
     combined = form_named("asymmetric+size_ratio")
     assert combined.parameters == ("k", "q")
     assert np.allclose(combined.factor(face(f), 2.0, theta, p), (1 + 1.5 * f) * 2.0 ** -0.8)
@@ -103,6 +105,22 @@ def test_a_drag_that_grows_with_r_gives_a_less_segregated_steady_state(scene_fac
     run_scene(scene_factory(**scene, params={"c": 1.0}), paper)
     assert ycom[0.0] == pytest.approx(np.loadtxt(paper / "timeseries.csv", delimiter=",", skiprows=1, usecols=2)[-1])
     assert ycom[1.0] < ycom[0.0] - 0.05
+
+
+def test_percolation_speeds_the_early_sinking_of_small_spheres_into_a_large_layer(scene_factory, tmp_path):
+    """LNB at r = 3: k_r > 0 makes the flux larger where large spheres dominate, so small spheres
+    that reach the large layer keep falling; the small species' centre of mass drops faster
+    early on, and the large solid is conserved. k_r = 0 is the paper."""
+    scene = dict(closures="paper", size_ratio=3.0, initial="lnb", t_end=100.0, output_every=50.0,
+                 continuum={"cells": 40}, params={"c": 3.0})
+    drop = {}
+    for k_r in (0.0, 2.0):
+        out = tmp_path / f"k_r{k_r}"
+        run_scene(scene_factory(**dict(scene, segregation_form="percolation", params={"c": 3.0, "k_r": k_r})), out)
+        ycom_small = np.loadtxt(out / "timeseries.csv", delimiter=",", skiprows=1, usecols=3)
+        drop[k_r] = ycom_small[0] - ycom_small[-1]
+    assert drop[0.0] > 0.0
+    assert drop[2.0] > 1.2 * drop[0.0]
 
 
 def test_a_constant_of_a_form_the_scene_does_not_run_is_refused(scene_factory):

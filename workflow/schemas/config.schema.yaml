@@ -36,10 +36,10 @@ properties:
           constants it fits (c and the form's own); with two or more training scenes the form
           with the lowest leave-one-out cross-validation score within them is chosen
         type: object
-        propertyNames: {pattern: "^(paper|asymmetric|size_ratio|packing_drag|surface_bounded)(\\+(asymmetric|size_ratio|packing_drag|surface_bounded))*$"}
+        propertyNames: {pattern: "^(paper|asymmetric|size_ratio|packing_drag|surface_bounded|percolation)(\\+(asymmetric|size_ratio|packing_drag|surface_bounded|percolation))*$"}
         additionalProperties:
           type: array
-          items: {type: string, enum: [c, k, q, n_phi, ell]}
+          items: {type: string, enum: [c, k, q, n_phi, ell, k_r]}
           minItems: 1
           uniqueItems: true
         minProperties: 1

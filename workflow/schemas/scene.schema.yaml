@@ -92,9 +92,9 @@ properties:
       sets and sources: continuum/README.md (a set name or an existing calibration file (checked by continuum.parameters))'
     type: string
   segregation_form:
-    description: 'form of the segregation flux: paper | asymmetric | size_ratio | packing_drag | surface_bounded,
-      or several joined by ''+''; unset: the form of `closures` (equations and sources: continuum/README.md)
-      (names of continuum.segregation_forms (checked by continuum.parameters))'
+    description: 'form of the segregation flux: paper | asymmetric | size_ratio | packing_drag | surface_bounded
+      | percolation, or several joined by ''+''; unset: the form of `closures` (equations and sources:
+      continuum/README.md) (names of continuum.segregation_forms (checked by continuum.parameters))'
     type: string
   params:
     description: overrides of closure parameters (section params), on top of `closures`
@@ -155,6 +155,12 @@ properties:
         type: number
         minimum: 0.0
         maximum: 100.0
+      k_r:
+        description: 'growth of the flux''s asymmetry with the size ratio: 1 + k_r (r - 1) f_L (segregation_form
+          percolation)'
+        type: number
+        minimum: 0.0
+        maximum: 20.0
       A:
         description: 'lift term of alpha: 1 + (A - B r) tan theta'
         type: number

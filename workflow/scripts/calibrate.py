@@ -2,7 +2,7 @@
 on training scenes only.
 
 For each form of config calibration.forms (continuum/segregation_forms: the paper's and its
-alternatives) the constants it names (c and the form's own: k, q, n_phi, ell) are fitted by
+alternatives) the constants it names (c and the form's own: k, q, n_phi, ell, k_r) are fitted by
 least squares (scipy's trust-region reflective, bounded; c searched as ln c) of the residuals
 of both species' ycom change since the first DEM window, per DEM output time, over the DEM
 layer height (`change_residuals`; their sum of squares is `ycom_change_error`), with the
