@@ -137,3 +137,20 @@ def test_the_one_standard_error_rule_prefers_fewer_constants_within_the_noise_of
     assert calibrate.choose([best, far], "one_standard_error", training) is best
     with pytest.raises(ValueError, match="calibration.selection"):
         calibrate.choose([best], "smallest", training)
+
+
+def test_the_calibration_is_the_same_on_one_worker_and_on_two(tmp_path):
+    """The training scenes of an evaluation run side by side (chute_workflow.model_pool); the
+    fit, its cross-validation and the trace of every run come out identical, in the same order."""
+    training = [synthetic_training(tmp_path, {"c": 2.0}, size_ratio=r, initial=initial)
+                for r, initial in ((1.5, "lnb"), (2.0, "mixed"))]
+    results = {}
+    for workers in (1, 2):
+        out, trace, table = (tmp_path / f"{name}-{workers}" for name in ("calibration.yaml", "trace.csv", "forms.csv"))
+        calibrate.main(training, {}, out, trace, forms={"paper": ["c"]}, max_evaluations=8, out_forms=table,
+                       workers=workers)
+        result = yaml.safe_load(out.read_text())
+        results[workers] = (result["params"], result["uncertainty"], result["selection"], trace.read_text(),
+                            table.read_text())
+    assert results[1] == results[2]
+    assert results[1][0]["c"] == pytest.approx(2.0, rel=0.05)

@@ -57,7 +57,7 @@ rule calibrate:
         f"{RESULTS}/validation/logs/calibrate.log",
     benchmark:
         f"{RESULTS}/validation/benchmarks/calibrate.tsv"
-    threads: 1
+    threads: 2  # the training scenes of one evaluation run side by side (chute_workflow.model_pool)
     resources:
         mem_mb=2000,
         runtime=120,

@@ -34,7 +34,6 @@ import hashlib
 import json
 import logging
 import math
-import shutil
 import subprocess
 import tempfile
 from pathlib import Path
@@ -48,9 +47,9 @@ from chute_core.contract import write_text_atomically
 from chute_workflow.calibration_search import SEARCH, to_params
 from chute_workflow.closure_set import closure_set_text
 from chute_workflow.comparison import layer_height, series_on_dem_times
+from chute_workflow.model_pool import ModelPool
 from chute_workflow.model_scene import prepare
 from chute_workflow.planning import check_calibration_form
-from continuum import run_scene
 
 
 def measured_closures(rheology_csv, names):
@@ -123,33 +122,33 @@ FAILED_RESIDUAL = 1.0  # a failed model run scores as a ycom change error of a w
 
 
 class Evaluator:
-    """The model on one training case for given constants, exactly as the pipeline runs it;
-    each (case, form, constants) is run once and its residuals kept."""
+    """The model on the training cases for given constants, exactly as the pipeline runs it;
+    each (case, form, constants) is run once and its residuals kept. The cases one call asks
+    for run side by side in `pool` (chute_workflow.model_pool)."""
 
-    def __init__(self, cases, workdir, trace):
+    def __init__(self, cases, workdir, trace, pool=None):
         self.cases, self.workdir, self.trace, self.cache = {c["name"]: c for c in cases}, Path(workdir), trace, {}
+        self.pool = pool or ModelPool(1)
 
-    def residuals(self, name, form, params, fold):
-        key = (name, form, tuple(sorted((k, round(v, 12)) for k, v in params.items())))
-        if key not in self.cache:
+    def residuals_of(self, names, form, params, fold):
+        """The residuals of the cases `names`, concatenated in that order."""
+        keys = {name: (name, form, tuple(sorted((k, round(v, 12)) for k, v in params.items()))) for name in names}
+        todo = [name for name in dict.fromkeys(names) if keys[name] not in self.cache]
+        jobs = [(dict(self.cases[name]["raw"], segregation_form=form,
+                      params={**self.cases[name]["raw"].get("params", {}), **params}),
+                 self.workdir / f"{name}-{len(self.cache) + i}") for i, name in enumerate(todo)]
+        for name, result in zip(todo, self.pool.map(jobs)):
             case = self.cases[name]
-            raw = dict(case["raw"], segregation_form=form, params={**case["raw"].get("params", {}), **params})
-            folder = self.workdir / f"{name}-{len(self.cache)}"
-            folder.mkdir(parents=True)
-            (folder / "scene.yaml").write_text(yaml.safe_dump(raw, sort_keys=False))
-            record = run_scene(folder / "scene.yaml", folder / "run", warn=logging.warning)
-            if record["status"] == "failed":
-                logging.warning("%s, form %s, %s: model run failed: %s", name, form, params, record.get("message"))
+            if result["status"] == "failed":
+                logging.warning("%s, form %s, %s: model run failed: %s", name, form, params, result["message"])
                 values = np.full(case["residual_count"], FAILED_RESIDUAL)
             else:
-                values = change_residuals(pd.read_csv(folder / "run" / "timeseries.csv"), case["dem_series"],
-                                          layer_height(case["dem_profiles"]))
-            shutil.rmtree(folder)
-            self.cache[key] = values
+                values = change_residuals(result["series"], case["dem_series"], layer_height(case["dem_profiles"]))
+            self.cache[keys[name]] = values
             self.trace.append(dict(form=form, fold=fold, scene=name, **params, objective=float(np.sum(values ** 2))))
             logging.info("run %d: %s, form %s (%s), %s: objective %.4g", len(self.trace), name, form, fold,
                          params, self.trace[-1]["objective"])
-        return self.cache[key]
+        return np.concatenate([self.cache[keys[name]] for name in names])
 
 
 def fit(evaluator, form, names, fixed, scenes, x0, max_evaluations, fold):
@@ -158,7 +157,7 @@ def fit(evaluator, form, names, fixed, scenes, x0, max_evaluations, fold):
 
     def residuals(x):
         params = {**fixed, **to_params(x, names)}
-        return np.concatenate([evaluator.residuals(s, form, params, fold) for s in scenes])
+        return evaluator.residuals_of(scenes, form, params, fold)
 
     # a relative step of 1 %: the model's own tolerances (rtol 1e-6) make finer steps noise
     return least_squares(residuals, np.clip(x0, lower, upper), bounds=(lower, upper), method="trf",
@@ -167,7 +166,7 @@ def fit(evaluator, form, names, fixed, scenes, x0, max_evaluations, fold):
 
 def scene_score(evaluator, form, params, name):
     """RMS over both species of one scene's ycom change error (/ h)."""
-    return math.sqrt(float(np.sum(evaluator.residuals(name, form, params, "score") ** 2)) / 2.0)
+    return math.sqrt(float(np.sum(evaluator.residuals_of([name], form, params, "score") ** 2)) / 2.0)
 
 
 def study_form(evaluator, form, names, fixed, training, max_evaluations):
@@ -248,11 +247,12 @@ def choose(rows, rule="lowest", training=()):
 
 
 def main(training, fixed, out_yaml, out_trace, forms=None, max_evaluations=60, measured_from=None,
-         package=None, out_forms=None, selection="lowest"):
+         package=None, out_forms=None, selection="lowest", workers=1):
     """Fit each form of `forms` ({form: constants to fit}) on the training cases with `fixed`
     frozen, choose one by leave-one-out cross-validation within the training cases, write
     calibration.yaml (and, where `package` is (path, source), the packaged closure set), the
-    per-form table `out_forms` and the trace of every model run."""
+    per-form table `out_forms` and the trace of every model run. `workers` processes run the
+    training scenes of one evaluation side by side; the results do not depend on it."""
     forms = dict(forms or {"paper": ["c"]})
     for form, names in forms.items():
         check_calibration_form(form, names)  # the plan's rule: c and the form's own constants
@@ -274,9 +274,10 @@ def main(training, fixed, out_yaml, out_trace, forms=None, max_evaluations=60, m
             dem_series = pd.read_csv(case["dem_timeseries"])
             cases.append(dict(name=case["name"], raw=raw, dem_profiles=pd.read_csv(case["dem_profiles"]),
                               dem_series=dem_series, residual_count=2 * len(dem_series)))
-        evaluator = Evaluator(cases, Path(workdir) / "runs", trace)
-        rows = [study_form(evaluator, form, list(names), fixed, names_of_training, max_evaluations)
-                for form, names in forms.items()]
+        with ModelPool(workers) as pool:
+            evaluator = Evaluator(cases, Path(workdir) / "runs", trace, pool)
+            rows = [study_form(evaluator, form, list(names), fixed, names_of_training, max_evaluations)
+                    for form, names in forms.items()]
     chosen = choose(rows, selection, names_of_training)
     for row in rows:
         row["chosen"] = row is chosen
@@ -325,4 +326,4 @@ if __name__ == "__main__":
     main(training, fixed, snakemake.output.calibration, snakemake.output.trace, snakemake.params.forms,
          snakemake.params.max_evaluations,
          measurement_provenance(inputs.get("rheology"), fixed, snakemake.params.rheology_layers),
-         None, snakemake.output.forms, snakemake.params.selection)
+         None, snakemake.output.forms, snakemake.params.selection, snakemake.threads)
