@@ -1,5 +1,6 @@
-"""Model runs of a calibration on several cores: one training scene per process, each run as the
-pipeline runs it (``continuum.run_scene`` on a scene file), in a scratch folder removed after.
+"""Model runs of a calibration on several cores: one training scene per process, each solved
+as the pipeline solves it (``continuum.solve`` on the scene mapping; no files are written, as
+the fit reads only the time series).
 
 The calibration's least squares asks for every training scene's residuals at once, so those
 runs are independent; a pool of processes runs them side by side. Results come back in the
@@ -9,44 +10,35 @@ from __future__ import annotations
 
 import logging
 import multiprocessing
-import shutil
 from concurrent.futures import ProcessPoolExecutor
-from pathlib import Path
 
 import pandas as pd
-import yaml
 
-from continuum import run_scene
+from continuum import solve
 
 
-def run_series(job: tuple[dict, Path]) -> dict:
-    """Run the model scene `raw` in `folder`: {status, message, series (timeseries or None)}."""
-    raw, folder = job
-    folder = Path(folder)
-    folder.mkdir(parents=True)
-    try:
-        (folder / "scene.yaml").write_text(yaml.safe_dump(raw, sort_keys=False))
-        record = run_scene(folder / "scene.yaml", folder / "run", warn=logging.warning)
-        failed = record["status"] == "failed"
-        return {"status": record["status"], "message": record.get("message"),
-                "series": None if failed else pd.read_csv(folder / "run" / "timeseries.csv")}
-    finally:
-        shutil.rmtree(folder, ignore_errors=True)
+def run_series(raw: dict) -> dict:
+    """Solve the model scene `raw`: {status, message, series (the time series, or None)}."""
+    solution = solve(raw, warn=logging.warning)
+    record = solution.record
+    failed = record["status"] == "failed"
+    return {"status": record["status"], "message": record.get("message"),
+            "series": None if failed else pd.DataFrame({"t": solution.times, **solution.timeseries})}
 
 
 class ModelPool:
-    """`map(jobs)` -> run_series of each, in order; in processes where workers > 1."""
+    """`map(scenes)` -> run_series of each, in order; in processes where workers > 1."""
 
     def __init__(self, workers: int = 1):
         self.workers = max(1, int(workers))
-        # fork: the workers inherit the imported solver, and nothing is pickled but the jobs
+        # fork: the workers inherit the imported solver, and nothing is pickled but the scenes
         self._pool = (ProcessPoolExecutor(self.workers, mp_context=multiprocessing.get_context("fork"))
                       if self.workers > 1 else None)
 
-    def map(self, jobs: list) -> list[dict]:
-        if self._pool is None or len(jobs) < 2:
-            return [run_series(job) for job in jobs]
-        return list(self._pool.map(run_series, jobs))
+    def map(self, scenes: list[dict]) -> list[dict]:
+        if self._pool is None or len(scenes) < 2:
+            return [run_series(scene) for scene in scenes]
+        return list(self._pool.map(run_series, scenes))
 
     def __enter__(self):
         return self

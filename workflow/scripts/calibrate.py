@@ -122,22 +122,21 @@ FAILED_RESIDUAL = 1.0  # a failed model run scores as a ycom change error of a w
 
 
 class Evaluator:
-    """The model on the training cases for given constants, exactly as the pipeline runs it;
+    """The model on the training cases for given constants, solved as the pipeline solves it;
     each (case, form, constants) is run once and its residuals kept. The cases one call asks
     for run side by side in `pool` (chute_workflow.model_pool)."""
 
-    def __init__(self, cases, workdir, trace, pool=None):
-        self.cases, self.workdir, self.trace, self.cache = {c["name"]: c for c in cases}, Path(workdir), trace, {}
+    def __init__(self, cases, trace, pool=None):
+        self.cases, self.trace, self.cache = {c["name"]: c for c in cases}, trace, {}
         self.pool = pool or ModelPool(1)
 
     def residuals_of(self, names, form, params, fold):
         """The residuals of the cases `names`, concatenated in that order."""
         keys = {name: (name, form, tuple(sorted((k, round(v, 12)) for k, v in params.items()))) for name in names}
         todo = [name for name in dict.fromkeys(names) if keys[name] not in self.cache]
-        jobs = [(dict(self.cases[name]["raw"], segregation_form=form,
-                      params={**self.cases[name]["raw"].get("params", {}), **params}),
-                 self.workdir / f"{name}-{len(self.cache) + i}") for i, name in enumerate(todo)]
-        for name, result in zip(todo, self.pool.map(jobs)):
+        scenes = [dict(self.cases[name]["raw"], segregation_form=form,
+                       params={**self.cases[name]["raw"].get("params", {}), **params}) for name in todo]
+        for name, result in zip(todo, self.pool.map(scenes)):
             case = self.cases[name]
             if result["status"] == "failed":
                 logging.warning("%s, form %s, %s: model run failed: %s", name, form, params, result["message"])
@@ -275,7 +274,7 @@ def main(training, fixed, out_yaml, out_trace, forms=None, max_evaluations=60, m
             cases.append(dict(name=case["name"], raw=raw, dem_profiles=pd.read_csv(case["dem_profiles"]),
                               dem_series=dem_series, residual_count=2 * len(dem_series)))
         with ModelPool(workers) as pool:
-            evaluator = Evaluator(cases, Path(workdir) / "runs", trace, pool)
+            evaluator = Evaluator(cases, trace, pool)
             rows = [study_form(evaluator, form, list(names), fixed, names_of_training, max_evaluations)
                     for form, names in forms.items()]
     chosen = choose(rows, selection, names_of_training)
