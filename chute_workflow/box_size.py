@@ -70,7 +70,7 @@ def block_means(profiles: pd.DataFrame, window: float) -> pd.DataFrame:
     return profiles.assign(block=block).groupby(["block", "y"], as_index=False)["f_L"].mean()
 
 
-def window_noise(profiles_a: pd.DataFrame, profiles_b: pd.DataFrame, window: float) -> float:
+def seed_noise_of_window_means(profiles_a: pd.DataFrame, profiles_b: pd.DataFrame, window: float) -> float:
     """Seed-to-seed f_L noise of profiles averaged over `window`: RMS over (block, y) of the
     difference of two seeds' block means, over sqrt 2 (bins of both seeds only)."""
     joined = block_means(profiles_a, window).merge(block_means(profiles_b, window), on=["block", "y"])
@@ -98,7 +98,7 @@ def study(boxes: list[dict], reference: str, t_max: float) -> pd.DataFrame:
             other = (up_to(pd.read_csv(replica["profiles"]), t_max), up_to(pd.read_csv(replica["timeseries"]), t_max))
             noise = difference(*other, profiles, series)
             row.update({f"{q}_seed_noise": v / math.sqrt(2.0) for q, v in noise.items()})
-            row.update({f"f_L_seed_noise_window_{w:g}": window_noise(profiles, other[0], w) for w in WINDOWS})
+            row.update({f"f_L_seed_noise_window_{w:g}": seed_noise_of_window_means(profiles, other[0], w) for w in WINDOWS})
         else:
             row.update({f"{q}_seed_noise": math.nan for q in QUANTITIES})
             row.update({f"f_L_seed_noise_window_{w:g}": math.nan for w in WINDOWS})
