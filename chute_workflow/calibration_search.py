@@ -7,6 +7,10 @@ from __future__ import annotations
 
 import math
 
+# The closure set every fit and every fitted form runs on: what is neither fitted nor frozen
+# comes from it, never from an earlier calibration (calibrate.py, closure_study.py).
+BASE_CLOSURES = "paper"
+
 SEARCH = {
     "c": (math.log(3.0), (math.log(0.05), math.log(100.0))),
     "k": (0.0, (-0.99, 20.0)),  # k > -1 keeps 1 + k f_L > 0

@@ -21,11 +21,11 @@ import yaml
 
 from chute_core.contract import write_text_atomically
 from chute_core.steady import final_window, steady_state
+from chute_workflow.calibration_search import BASE_CLOSURES
 from chute_workflow.comparison import layer_height, scene_errors
 from chute_workflow.model_scene import prepare
 from continuum import run_scene
 
-BASE_CLOSURES = "paper"  # as the calibration: forms and constants on the paper set
 
 
 def form_constants(forms: pd.DataFrame, fixed: dict) -> dict:

@@ -44,7 +44,7 @@ import yaml
 from scipy.optimize import least_squares
 
 from chute_core.contract import write_text_atomically
-from chute_workflow.calibration_search import SEARCH, to_params
+from chute_workflow.calibration_search import BASE_CLOSURES, SEARCH, to_params
 from chute_workflow.closure_set import closure_set_text
 from chute_workflow.comparison import layer_height, series_on_dem_times
 from chute_workflow.model_pool import ModelPool
@@ -117,7 +117,6 @@ def ycom_change_error(model_series, dem_series, height):
     return float(np.sum(change_residuals(model_series, dem_series, height) ** 2))
 
 
-BASE_CLOSURES = "paper"  # what is neither fitted nor frozen: never an earlier calibration
 FAILED_RESIDUAL = 1.0  # a failed model run scores as a ycom change error of a whole layer height
 
 
