@@ -22,20 +22,27 @@ one_way: true
 figure_times: 5
 dem: {threads: 1, mpi: 1, mem_mb: 2000, runtime_min: 120}
 calibration:
-  # Training spans r: the r = 1.5 transient fixes the rate, the steady states at r = 2 and 3
-  # the ratio of segregation to diffusion. Every other mixture is held back; the form is chosen
-  # by leave-one-out cross-validation within these three (calibrate.py), never on held-back scenes.
-  training: [r1.5-lnb-f0.50-reduced, steady-r2-mixed-f0.50-h14, steady-r3-mixed-f0.50-h16]
+  # Second campaign (issue 9). Training spans r from 1.5 to 3 and f_L^T from 0.25 to 0.75: the
+  # r = 1.5 transient fixes the rate, the steady states at r = 2 and 3 the ratio of segregation
+  # to diffusion, and two thin LNB layers at r = 2.25 (f_L^T 0.25) and 2.75 (0.75), mixtures the
+  # paper does not run, the asymmetry of the flux in a small-rich and a large-rich layer. Every
+  # paper mixture is held back. The forms and the rule below were fixed, and committed, before
+  # the two new layers' DEM had run. The first campaign (the first three scenes, rule lowest)
+  # chose asymmetric; its held-back misses at r = 2.5 and 3 are why percolation is a candidate.
+  training: [r1.5-lnb-f0.50-reduced, steady-r2-mixed-f0.50-h14, steady-r3-mixed-f0.50-h16,
+             steady-r2.25-lnb-f0.25-h14, steady-r2.75-lnb-f0.75-h16]
   forms:
     paper: [c]
     asymmetric: [c, k]
     size_ratio: [c, q]
     packing_drag: [c, n_phi]
     surface_bounded: [c, ell]
+    percolation: [c, k_r]
     asymmetric+size_ratio: [c, k, q]
-  # The rule this campaign was run with, fixed before its held-back scenes were seen. The next
-  # campaign (new training scenes) is to use one_standard_error, set before it runs.
-  selection: lowest
+    asymmetric+percolation: [c, k, k_r]
+  # Fewest constants within one standard error of the lowest CV score: with five training scenes
+  # a third constant must earn its place by more than the noise of the score.
+  selection: one_standard_error
   measured_a: true
   measured_b: true
   max_evaluations: 40
