@@ -68,7 +68,7 @@ def main():
     one_way = dict(base, continuum=dict(base.get("continuum") or {}, prescribed_velocity=str(dem)))
     print(f"== one-way model, {SCENE.relative_to(ROOT)} with DEM velocity from {dem} "
           f"({date.today()}, {platform.node()})")
-    rows = []
+    rows, load = [], os.getloadavg()[0]  # the load before the run: a busy machine shows here
     original = prescribed.PrescribedVelocity
     for label, cls, scene in (("one-way, v(t) now (exact window means, noise-level smoothing)", original, one_way),
                               ("one-way, former rule (linear in t at window ends)", LinearAtWindowEnds, one_way),
@@ -82,7 +82,7 @@ def main():
         r = sol.record
         rows.append(dict(what=label, wall_s=r["wall_s"], cpu_s=r["cpu_s"], steps=r["solver"]["steps"],
                          rejected=r["solver"]["rejected_steps"], ycom_L_end=float(sol.timeseries["ycom_L"][-1]),
-                         date=str(date.today()), machine=platform.node()))
+                         date=str(date.today()), machine=platform.node(), load_average_1min=load))
         print(f"  {label:64s} solve wall {r['wall_s']:6.2f} s  cpu {r['cpu_s']:6.2f} s  steps {r['solver']['steps']:5d}  "
               f"rejected {r['solver']['rejected_steps']:4d}  ycom_L(end) {rows[-1]['ycom_L_end']:.4f}")
         if "prescribed_smoothing" in r and cls is original:

@@ -11,7 +11,8 @@ and error against run time for both segregation schemes.
    ``python -c pass`` and ``python -c "import continuum"`` (start-up and import), and a plain
    scipy.integrate.solve_ivp(method="BDF") with its dense finite-difference Jacobian on the
    same semi-discretisation (default scheme), in-process, no averaging and no files (so the
-   ratio understates what a plain solver costs a user). Writes
+   ratio understates what a plain solver costs a user), and our banded BDF on the same terms
+   (best of three): solver against solver. Writes
    results/benchmarks/continuum_speed_baseline.csv.
 2. Error against run time: cells 25 ... 1600 at rtol 1e-4 and 1e-6, for the schemes muscl
    (second order, the default) and upwind (first order), against a converged reference
@@ -143,7 +144,13 @@ def ycom_large(model, v, f):
     return float(np.sum(y * f) / np.sum(f))
 
 
+USER_PATH = "python -m continuum (process, files written)"
+OUR_SOLVE = "our banded BDF (solve only, in-process)"
+SCIPY_SOLVE = "solve_ivp BDF, dense FD Jacobian (solve only, in-process)"
+
+
 def baseline_table():
+    load = os.getloadavg()[0]  # before the run: a busy machine shows here
     print(f"== the user's path: python -m continuum on {SCENE_FILE.relative_to(ROOT)} with output_every 2 "
           f"({date.today()}, {platform.node()}, {platform.processor() or platform.machine()})")
     rows = []
@@ -153,7 +160,7 @@ def baseline_table():
         scene.write_text(yaml.safe_dump(dict(raw, output_every=2.0)))
         for label, argv in (("python start-up (python -c pass)", [sys.executable, "-c", "pass"]),
                             ("import continuum", [sys.executable, "-c", "import continuum"]),
-                            ("python -m continuum (process, files written)",
+                            (USER_PATH,
                              [sys.executable, "-m", "continuum", str(scene), "--out", str(Path(work) / "out"), "--quiet"])):
             wall, cpu = process_time(argv)
             rows.append(dict(what=label, wall_s=wall, cpu_s=cpu))
@@ -161,20 +168,24 @@ def baseline_table():
         size = (Path(work) / "out" / "profiles.csv").stat().st_size
         lines = sum(1 for _ in open(Path(work) / "out" / "profiles.csv")) - 1
         print(f"  profiles.csv: {lines} rows, {size / 1e6:.1f} MB")
-    start = time.process_time()
-    wall, (_, _, sol, _) = best_of(1, lambda: run_scipy(200, 1e-6))
-    cpu = time.process_time() - start
-    rows.append(dict(what="solve_ivp BDF, dense FD Jacobian (solve only, in-process)", wall_s=wall, cpu_s=cpu,
-                     rhs_evaluations=sol.nfev))
-    print(f"  {'solve_ivp BDF, dense FD Jacobian (solve only)':46s} wall {wall:7.3f} s   cpu {cpu:7.3f} s   "
-          f"rhs evals {sol.nfev}")
+    # the two solvers alike: same semi-discretisation, rtol, output times; no averaging, no files
+    for label, solve in ((OUR_SOLVE, lambda: run_ours(200, 1e-6)), (SCIPY_SOLVE, lambda: run_scipy(200, 1e-6))):
+        runs = 3 if label == OUR_SOLVE else 1
+        start = time.process_time()
+        wall, result = best_of(runs, solve)
+        cpu = (time.process_time() - start) / runs
+        evaluations = result[2].rhs_evaluations if label == OUR_SOLVE else result[2].nfev
+        rows.append(dict(what=label, wall_s=wall, cpu_s=cpu, rhs_evaluations=evaluations))
+        print(f"  {label:46s} wall {wall:7.3f} s   cpu {cpu:7.3f} s   rhs evals {evaluations}")
     table = pd.DataFrame(rows)
-    user = table.iloc[2]
-    print(f"  ratio solve_ivp dense / our whole process: wall {wall / user['wall_s']:.1f}x, "
-          f"cpu {cpu / user['cpu_s']:.1f}x")
+    user, ours, scipy_row = (table.set_index("what").loc[name] for name in (USER_PATH, OUR_SOLVE, SCIPY_SOLVE))
+    print(f"  ratio solve_ivp dense / our whole process: wall {scipy_row['wall_s'] / user['wall_s']:.1f}x, "
+          f"cpu {scipy_row['cpu_s'] / user['cpu_s']:.1f}x; solver to solver: wall "
+          f"{scipy_row['wall_s'] / ours['wall_s']:.1f}x")
     table["ratio_to_user_path_wall"] = table["wall_s"] / user["wall_s"]
     table["ratio_to_user_path_cpu"] = table["cpu_s"] / user["cpu_s"]
-    table["date"], table["machine"] = str(date.today()), platform.node()
+    table["date"], table["machine"], table["load_average_1min"] = str(date.today()), platform.node(), load
+    table["cpu_model"] = platform.processor() or platform.machine()
     table.to_csv(OUT / "continuum_speed_baseline.csv", index=False, float_format="%.4g")
     return table
 

@@ -19,6 +19,7 @@ for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_var, "1")
 
 import argparse
+import json
 import platform
 import resource
 import time
@@ -44,7 +45,7 @@ def main():
     parser.add_argument("--cores", type=int, default=os.cpu_count())
     args = parser.parse_args()
     print(f"== sweep of 1000 scenes on {args.cores} cores ({date.today()}, {platform.node()})")
-    single = []
+    single, load = [], os.getloadavg()[0]  # the load before the run: a busy machine shows here
     for _ in range(3):
         wall0, cpu0 = time.perf_counter(), time.process_time()
         solve(dict(BASE, name="single"), warn=lambda message: None)
@@ -62,7 +63,8 @@ def main():
     pd.DataFrame([dict(scenes=record["scenes"], cores=record["cores"], wall_s=record["wall_s"],
                        scene_wall_s_sum=record["scene_wall_s_sum"], scene_wall_s_mean=record["scene_wall_s_mean"],
                        parallel_ratio=record["parallel_ratio"], worker_cpu_s=cpu, single_scene_wall_s=wall1,
-                       single_scene_cpu_s=cpu1, date=str(date.today()), machine=platform.node())]).to_csv(
+                       single_scene_cpu_s=cpu1, date=str(date.today()), machine=platform.node(),
+                       load_average_1min=load, statuses=json.dumps(record["statuses"], sort_keys=True))]).to_csv(
         OUT / "continuum_sweep.csv", index=False, float_format="%.4g")
 
 

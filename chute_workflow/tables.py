@@ -9,6 +9,7 @@ quoted in the prose around the blocks, so no number of these pages can go stale.
 """
 from __future__ import annotations
 
+import json
 import math
 import sys
 import textwrap
@@ -29,6 +30,9 @@ SOLIDS_TABLE = VALIDATION / "solids_fraction_check.csv"
 CALIBRATION = VALIDATION / "calibration.yaml"
 CLOSURE_SET = ROOT / "continuum/closure_sets/calibrated.yaml"
 BOX_TABLE = ROOT / "results/box_study/validation/dem_box_size.csv"
+BENCHMARKS = ROOT / "results/benchmarks"
+FIRST_CAMPAIGN = VALIDATION / "first_campaign"
+IDLE_LOAD = 1.0  # a 1-minute load average below this on the 2 cores: "idle" beside a timing
 CORES = (1, 2, 16, 64)  # the core counts the cost of the largest box to steady state is given for
 
 SMALL_R = 2.0  # the goal 0.03 of h holds up to this size ratio (the validation table's goal column)
@@ -107,6 +111,25 @@ def validation_markdown(table: pd.DataFrame) -> str:
     return "\n".join(lines)
 
 
+def campaigns_markdown(first: pd.DataFrame, second: pd.DataFrame, first_cal: dict, second_cal: dict) -> str:
+    """The two calibration campaigns on the scenes both held back: the worse species' ycom
+    error (of h) with each campaign's chosen form, and how many meet their goal."""
+    both = first[first["role"] == "held_back"].merge(second[second["role"] == "held_back"], on="scene",
+                                                      suffixes=("_first", "_second"))
+    lines = [f"| held-back scene | r | first campaign (`{first_cal['form']}`, {in_words(len(first_cal['training']))} "
+             f"training scenes) | second campaign (`{second_cal['form']}`, {in_words(len(second_cal['training']))} "
+             "training scenes) | goal |", "|---|---|---|---|---|"]
+    for _, row in both.sort_values(["size_ratio_first", "scene"]).iterrows():
+        marks = ["" if _true(row[f"goal_met_{which}"]) else " (missed)" for which in ("first", "second")]
+        lines.append(f"| {row['scene']} | {row['size_ratio_first']:g} | {row['ycom_error_first']:.3f}{marks[0]} | "
+                     f"{row['ycom_error_second']:.3f}{marks[1]} | {row['goal_first']} |")
+    met = [int(both[f"goal_met_{which}"].map(_true).sum()) for which in ("first", "second")]
+    better = int((both["ycom_error_second"] < both["ycom_error_first"]).sum())
+    lines += ["", _wrap(f"Goals met: {met[0]} of {len(both)} in the first campaign, {met[1]} of {len(both)} in the "
+                        f"second; the second campaign's error is the smaller in {better} of the {len(both)} scenes.")]
+    return "\n".join(lines)
+
+
 def _worse_species(row) -> str:
     return "large" if row["ycom_L_error"] >= row["ycom_S_error"] else "small"
 
@@ -129,7 +152,8 @@ def validation_summary_markdown(table: pd.DataFrame, calibration: dict) -> str:
         if goal:
             met = rows["goal_met"].map(_true)
             missed = rows[~met].sort_values("ycom_error")
-            text += f"{in_words(int(met.sum()))} of the {in_words(len(rows))} scenes meet it"
+            text += (f"{in_words(int(met.sum()))} of the {in_words(len(rows))} scenes "
+                     f"{'meets' if int(met.sum()) == 1 else 'meet'} it")
             if len(missed):
                 text += "; missed: " + ", ".join(f"`{row['scene']}` {row['ycom_error']:.3f} ({_worse_species(row)})"
                                                  for _, row in missed.iterrows())
@@ -362,6 +386,103 @@ def box_size_markdown(boxes: pd.DataFrame) -> str:
     return "\n".join([*lines, "", _wrap(text)])
 
 
+def _when(load: float, date: str) -> str:
+    quiet = "idle" if load < IDLE_LOAD else "busy"
+    return f"{date}, {quiet} machine (load average {load:.1f} before the run)"
+
+
+def _met(met: bool) -> str:
+    return "met" if met else "not met"
+
+
+def model_speed_markdown(path: pd.DataFrame, oneway: pd.DataFrame, sweep: pd.DataFrame,
+                         errors: pd.DataFrame) -> str:
+    """The model's speed table (issue 10 goals) from the committed benchmark tables."""
+    row = path.set_index("what").T.to_dict()
+    user = next(v for k, v in row.items() if k.startswith("python -m continuum"))
+    start, imports = row["python start-up (python -c pass)"], row["import continuum"]
+    ours = next(v for k, v in row.items() if k.startswith("our banded BDF"))
+    plain = next(v for k, v in row.items() if k.startswith("solve_ivp"))
+    whole, solver = plain["wall_s"] / user["wall_s"], plain["wall_s"] / ours["wall_s"]
+    now, former, two_way = (oneway.iloc[i] for i in range(3))
+    s = sweep.iloc[0]
+    statuses = ", ".join(f"{n} {name}" for name, n in sorted(json.loads(s["statuses"]).items(), key=lambda x: -x[1]))
+    at = errors[(errors["cells"] == 200) & (errors["rtol"] == 1e-6)].set_index("scheme")
+    muscl = errors[(errors["scheme"] == "muscl") & (errors["rtol"] == 1e-6)].set_index("cells")["err_ycom"]
+    order = math.log2(muscl[100] / muscl[200])
+    lines = ["| what | figure | command |", "|---|---|---|",
+             "| the user's path: `python -m continuum` on the reference case (`workflow/scenes/default/r1.5-lnb-f0.50-model.yaml`, "
+             "r = 1.5 LNB, 24 d, 200 cells, t = 0..6000) with outputs every 2 (600 200 profile rows, 59 MB), a process, default "
+             f"averaging, files written | {user['wall_s']:.2f} s wall, {user['cpu_s']:.2f} s CPU (goal 2 s: "
+             f"{_met(user['wall_s'] <= 2.0)}); Python start-up {start['wall_s']:.2f} s, `import continuum` "
+             f"{imports['wall_s']:.2f} s (no pandas, scipy or matplotlib). A plain `solve_ivp` BDF with dense "
+             f"finite-difference Jacobian on the same discretisation, solve only: {plain['wall_s']:.1f} s, "
+             f"{solver:.1f}x our solve alone ({ours['wall_s']:.2f} s, same terms) and {whole:.1f}x our whole path "
+             f"(goal 10x: {_met(solver >= 10)} solver to solver, {_met(whole >= 10)} for the whole path); "
+             f"{_when(user['load_average_1min'], user['date'])} | `python benchmarks/continuum_speed.py --only path` |",
+             "| one-way model, default scene (r = 1.5 LNB 14 d, 100 cells, t = 0..200, DEM velocity of `make run`) | "
+             f"solving {now['cpu_s']:.1f} s CPU (goal 2 s: {_met(now['cpu_s'] <= 2.0)}), {now['steps']:.0f} steps, "
+             f"{now['rejected']:.0f} rejected; the former linear-in-t rule in the same run {former['cpu_s']:.2f} s CPU, "
+             f"{former['steps']:.0f} steps, {former['rejected']:.0f} rejected; two-way on the same scene "
+             f"{two_way['cpu_s']:.2f} s CPU, {two_way['steps']:.0f} steps; "
+             f"{_when(now['load_average_1min'], now['date'])} | `python benchmarks/continuum_oneway.py` |",
+             f"| what-if sweep: {s['scenes']:.0f} scenes (r 1.5..3, f_L^T 0.1..0.9, 21..29 deg, LNB and mixed, 12 and 24 d, "
+             f"c 1.01 and 3; 200 cells, t = 0..6000, outputs every 50, rtol 1e-4) on {s['cores']:.0f} cores, table and "
+             f"maps | {s['wall_s']:.1f} s wall (goal 120 s: {_met(s['wall_s'] <= 120)}), table and maps included; "
+             f"{s['worker_cpu_s']:.0f} s of worker CPU ({s['worker_cpu_s'] / s['scenes']:.2f} s a scene), parallel "
+             f"ratio {s['parallel_ratio']:.2f}; {statuses}; {_when(s['load_average_1min'], s['date'])} | "
+             "`python benchmarks/continuum_sweep.py`: `results/benchmarks/sweep_1000/` |",
+             "| model error against run time | ycom_L error at 200 cells: "
+             f"{at.loc['muscl', 'err_ycom']:.2g} d with the second-order `muscl` flux (the default; goal 0.005 d: "
+             f"{_met(at.loc['muscl', 'err_ycom'] <= 0.005)}) against {at.loc['upwind', 'err_ycom']:.2g} d with "
+             f"first-order `upwind`, both against a {at['reference_cells'].iloc[0]:.0f}-cell reference at rtol 1e-8; "
+             f"observed order {order:.1f} from 100 to 200 cells; table in `continuum/README.md` | "
+             "`python benchmarks/continuum_speed.py --only error`: `results/benchmarks/continuum_error_vs_runtime.png` |"]
+    return "\n".join(lines)
+
+
+def error_table_markdown(errors: pd.DataFrame) -> str:
+    """The error against cells of both schemes (rtol 1e-6), and the observed orders in ycom_L."""
+    at = errors[errors["rtol"] == 1e-6].pivot(index="cells", columns="scheme")
+    cells = list(at.index)
+
+    def row(label, column, scheme, fmt):
+        values = [fmt(at.loc[n, (column, scheme)]) for n in cells]
+        if column == "err_ycom" and scheme == "muscl" and 200 in cells:
+            values[cells.index(200)] = f"**{values[cells.index(200)]}**"
+        return f"| {label} | " + " | ".join(values) + " |"
+
+    walls = [f"{at.loc[n, ('wall_s', 'muscl')]:.2g} / {at.loc[n, ('wall_s', 'upwind')]:.2g}" for n in cells]
+    orders = {scheme: [math.log2(at.loc[a, ("err_ycom", scheme)] / at.loc[b, ("err_ycom", scheme)])
+                       for a, b in zip(cells, cells[1:])] for scheme in ("muscl", "upwind")}
+    lines = ["| cells | " + " | ".join(str(n) for n in cells) + " |", "|---" * (len(cells) + 1) + "|",
+             row("err_ycom, `muscl` (d)", "err_ycom", "muscl", lambda v: f"{v:.2g}"),
+             row("err_ycom, `upwind` (d)", "err_ycom", "upwind", lambda v: f"{v:.2g}"),
+             row("err_f, `muscl`", "err_f", "muscl", lambda v: f"{v:.2g}"),
+             row("err_f, `upwind`", "err_f", "upwind", lambda v: f"{v:.2g}"),
+             "| wall s at rtol 1e-6, `muscl` / `upwind` | " + " | ".join(walls) + " |", "",
+             _wrap("Observed order of ycom_L between successive cell counts: "
+                   + ", ".join(f"{o:.1f}" for o in orders["muscl"]) + " with `muscl`, "
+                   + ", ".join(f"{o:.1f}" for o in orders["upwind"]) + " with `upwind`.")]
+    return "\n".join(lines)
+
+
+def stability_table_markdown(cases: pd.DataFrame) -> str:
+    """The stability suite: each case at N cells against 2N (benchmarks/stability.py)."""
+    completed = ("steady", "transient", "at_rest", "no_steady_state")
+    lines = ["| case (N) | what | status N / 2N | wall N (s) | steps | rejected | conservation | "
+             "min f_L / max f_L - 1 | diff_f | diff_ycom (d) | diff_vavg |", "|---" * 11 + "|"]
+    for _, c in cases.iterrows():
+        status = c["status"] if c["status_2N"] == c["status"] else f"{c['status']} / **{c['status_2N']}**"
+        bounds = ("(no species eq.)" if pd.isna(c["f_min"])
+                  else f"{c['f_min']:.0e} / {c['f_max'] - 1:+.0e}")
+        compared = c["status_2N"] in completed
+        diffs = [f"{c[name]:.1e}" if compared else "n/a" for name in ("diff_f", "diff_ycom", "diff_vavg")]
+        lines.append(f"| {c['case']} ({c['cells']:.0f}) | {c['what']} | {status} | {c['wall_s']:.2f} | {c['steps']:.0f} | "
+                     f"{c['rejected']:.0f} | {c['conservation_error']:.0e} | {bounds} | " + " | ".join(diffs) + " |")
+    return "\n".join(lines)
+
+
 def _yaml(path: Path) -> dict:
     return yaml.safe_load(path.read_text())
 
@@ -377,6 +498,15 @@ BLOCKS = {
         "dem-noise": lambda: noise_markdown(pd.read_csv(NOISE_TABLE), pd.read_csv(TABLE)),
         "solids-fraction": lambda: solids_fraction_markdown(pd.read_csv(SOLIDS_TABLE)),
         "box-size": lambda: box_size_markdown(pd.read_csv(BOX_TABLE)),
+        "campaigns": lambda: campaigns_markdown(pd.read_csv(FIRST_CAMPAIGN / "validation_metrics.csv"), pd.read_csv(TABLE),
+                                                _yaml(FIRST_CAMPAIGN / "calibration.yaml"), _yaml(CALIBRATION)),
+        "model-speed": lambda: model_speed_markdown(*(pd.read_csv(BENCHMARKS / f"continuum_{name}.csv") for name in
+                                                      ("speed_baseline", "oneway", "sweep", "error_vs_runtime"))),
+    },
+    "continuum/README.md": {
+        "model-speed": lambda: BLOCKS["README.md"]["model-speed"](),
+        "error-table": lambda: error_table_markdown(pd.read_csv(BENCHMARKS / "continuum_error_vs_runtime.csv")),
+        "stability-table": lambda: stability_table_markdown(pd.read_csv(BENCHMARKS / "stability.csv")),
     },
     "docs/model.md": {
         "measured-values": lambda: measured_values_markdown(_yaml(CLOSURE_SET), pd.read_csv(RHEOLOGY_TABLE)),

@@ -99,29 +99,11 @@ def steady_runs() -> pd.DataFrame:
     return table[table["scene"].str.startswith("steady-")]
 
 
-def cv_lead(c):
-    first, second = by_cv()[:2]
-    return first, f"{(cv(second) / cv(first) - 1) * 100:.1f}", second
-
-
-def rank_at_r2(c):
-    ranked = ranked_on("r2-lnb-f0.50-reduced")
-    return (ORDINALS[ranked.index(chosen()["form"])], in_words(len(ranked)),
-            f"{study(chosen()['form'], 'r2-lnb-f0.50-reduced'):.3f}", ranked[0], f"{study(ranked[0], 'r2-lnb-f0.50-reduced'):.3f}")
-
-
 def best_worst_case(c):
     rows = c.study[(c.study["role"] == "held_back") & (c.study["size_ratio"] <= tables.SMALL_R)]
     worst = rows.groupby("form")["ycom_error"].max()
     meeting = int((worst <= 0.03).sum())
     return ("No" if meeting == 0 else in_words(meeting).capitalize()), f"{worst.min():.3f}", worst.idxmin()
-
-
-def thin_steady_states(c):
-    name = chosen()["form"]
-    better = all(study(name, s) < study("paper", s) for s in ("steady-r2.5-mixed-f0.50-h16", "steady-r3-mixed-f0.50-h16"))
-    return ("meets" if study(name, "r3-lnb-f0.25-reduced") <= 0.05 else "misses", "improve" if better else "do not all improve",
-            f"{study(name, 'steady-r2.5-mixed-f0.50-h16'):.3f}", f"{study('paper', 'steady-r2.5-mixed-f0.50-h16'):.3f}")
 
 
 def thick_transients(c):
@@ -146,13 +128,6 @@ def two_way_at_large_r(c):
     return in_words(int((rows["ycom_error"] < rows["oneway_ycom_error"]).sum())), in_words(len(rows))
 
 
-def surface_bounded_f_L(c):
-    means = c.study[c.study["size_ratio"] <= 2.5].groupby("form")["f_L_profile_error"].mean()
-    return ("smallest" if means.idxmin() == "surface_bounded" else "not the smallest", in_words(len(means)),
-            f"{means['surface_bounded']:.3f}", f"{means[chosen()['form']]:.3f}",
-            "worst" if by_cv()[-1] == "surface_bounded" else "not worst")
-
-
 def steady_paper_scenes(c):
     rows = compared()
     rows = rows[rows["scene"].str.endswith("-reduced") & is_true(rows["steady"])]
@@ -175,19 +150,69 @@ def steady_by_r(c):
 
 def mixture_b(c):
     monodisperse = c.fit.at["b", "fitted"]
-    falls = not (b_agrees(2.5) or b_agrees(3)) and (c.diffusivity.loc[[2.5, 3], "b"] < monodisperse).all()
     return (b_of(1.5), b_of(2), value_with_error(monodisperse, c.fit.at["b", "std_error"]),
-            "holds" if b_agrees(1.5) and b_agrees(2) else "does not hold everywhere",
-            "falls" if falls else "does not fall clearly", b_of(2.5), b_of(3))
+            "holds" if b_agrees(1.5) and b_agrees(2) else "does not hold everywhere")
 
 
-def training_f_large(c):
-    return "/".join(sorted({f"{scene(name)['f_large']:g}" for name in c.calibration["training"]}))
+def mixture_b_falls(c):
+    monodisperse = c.fit.at["b", "fitted"]
+    large = [2.5, 2.75, 3]
+    falls = not any(b_agrees(r) for r in large) and (c.diffusivity.loc[large, "b"] < monodisperse).all()
+    return (b_of(2.25), "falls" if falls else "does not fall clearly", b_of(2.5), b_of(2.75), b_of(3))
 
 
 def g_at_r125(c):
     params = scene("r1.25-lnb-f0.50-reduced")["params"]
     return (f"{g_of_f(0.5, params['a0'], params['a1']):.3f}",)
+
+
+def first_campaign() -> SimpleNamespace:
+    folder = tables.FIRST_CAMPAIGN
+    return SimpleNamespace(table=pd.read_csv(folder / "validation_metrics.csv").set_index("scene"),
+                           calibration=yaml.safe_load((folder / "calibration.yaml").read_text()))
+
+
+def campaign_change(*names):
+    """Each scene's worse-species ycom error in the first campaign, then in this one."""
+    first = first_campaign().table
+    return tuple(f"{value:.3f}" for name in names
+                 for value in (first.at[name, "ycom_error"], committed().table.at[name, "ycom_error"]))
+
+
+def at_bound(c):
+    from chute_workflow.calibration_search import bounds
+    k, (low, high) = chosen()["k"], bounds("k")
+    where = "the upper bound" if math.isclose(k, high, abs_tol=1e-3) else "the lower bound" if math.isclose(
+        k, low, abs_tol=1e-3) else "inside the bounds"
+    return f"{k:.0f}", where, f"{1 + k:.0f}"
+
+
+def worse_species_of(*names):
+    rows = committed().table.loc[list(names)]
+    return "large" if (rows["ycom_L_error"] > rows["ycom_S_error"]).all() else "small" if (
+        rows["ycom_S_error"] > rows["ycom_L_error"]).all() else "either"
+
+
+def closest_on_thick(c):
+    rows = c.study[c.study["scene"].isin(THICK)]
+    worst = rows.groupby("form")["ycom_error"].max()
+    best = worst.idxmin()
+    worse_cv = int((c.forms["cv_score"] < cv(best)).sum())
+    small = c.study[(c.study["role"] == "held_back") & (c.study["size_ratio"] <= tables.SMALL_R)]
+    worst_small = small.groupby("form")["ycom_error"].max()
+    return (best, f"{worst[best]:.3f}", in_words(worse_cv),
+            "the worst" if worst_small.idxmax() == best else "not the worst", f"{worst_small[best]:.3f}")
+
+
+def smallest_f_L(c):
+    means = c.study[c.study["size_ratio"] <= 2.5].groupby("form")["f_L_profile_error"].mean()
+    return means.idxmin(), f"{means.min():.3f}", f"{means[chosen()['form']]:.3f}"
+
+
+def calibration_cost(c):
+    seconds = pd.read_csv(tables.VALIDATION / "benchmarks/calibrate.tsv", sep="\t")["s"].iloc[0]
+    runs = len(pd.read_csv(tables.VALIDATION / "calibration_trace.csv"))
+    return in_words(len(c.forms)), f"{seconds / 60:.0f}", str(runs)
 
 
 # Each phrase the README states, with {} where a number (or a word that depends on one) stands,
@@ -198,32 +223,35 @@ CLAIMS = [
                 else "not well above", f"{c.fit.at['a', 'check']:.3f}")),
     ("the binned sigma_yy exceeds the overburden weight by about {} % (layer means",
      lambda c: (span((c.points.groupby("angle_deg")["sigma_yy_balance_ratio"].mean().dropna() - 1) * 100, ".0f"),)),
+    ("the calibration of {} forms with cross-validation took {} min, {} model runs two at a time", calibration_cost),
     ("Each form fitted on the {} training scenes", lambda c: (in_words(len(c.calibration["training"])),)),
-    ("`{}` (S = 1 + k f_L) won the cross-validation by {} % over `{}`", cv_lead),
-    ("Its k lands at {}, close to the bound -1", lambda c: (f"{chosen()['k']:.2f}",)),
-    ("`size_ratio` finds q = {} with a small jackknife spread", lambda c: (f"{form('size_ratio')['q']:.2f}",)),
-    ("All {} training scenes have f_L^T = {}, so", lambda c: (in_words(len(c.calibration["training"])), training_f_large(c))),
-    ("misses r = 1.5 LNB at f_L^T 0.25 badly ({} of h, against {} for the paper form refitted on the same scenes, "
-     "and {} for `size_ratio`)",
-     lambda c: tuple(f"{study(name, 'r1.5-lnb-f0.25-reduced'):.3f}" for name in (chosen()["form"], "paper", "size_ratio"))),
-    ("at r = 2 LNB it is the {} best of the {} ({}, after `{}` with {})", rank_at_r2),
+    ("`{}` (S = 1 + k f_L) has the lowest cross-validation score ({}, against {} for the paper form)",
+     lambda c: (by_cv()[0], f"{cv(by_cv()[0]):.3f}", f"{cv('paper'):.3f}")),
+    ("Its k lands at {}, {} of the search (`chute_workflow/calibration_search.py`): the fit wants the flux in a "
+     "large-rich region at least {} times", at_bound),
+    ("whose training scenes all had f_L^T = 0.5, put k at {}, the other end",
+     lambda c: (f"{first_campaign().calibration['params']['k']:.2f}",)),
+    ("`percolation` (S = 1 + k_r (r - 1) f_L) cross-validates {} alone; beside `asymmetric` its k_r comes out at {} "
+     "and the pair cross-validates {}",
+     lambda c: (f"{cv('percolation'):.3f}", f"{form('asymmetric+percolation')['k_r']:.2f}",
+                f"{cv('asymmetric+percolation'):.3f}")),
+    ("`asymmetric+size_ratio` adds q = {}, near the paper's 0, and cross-validates {}",
+     lambda c: (f"{form('asymmetric+size_ratio')['q']:.2f}", f"{cv('asymmetric+size_ratio'):.3f}")),
     ("{} form meets 0.03 on every held-back mixture at r <= 2 (the best worst case is {}, `{}`)", best_worst_case),
     ("stay {} of h off with every form", lambda c: (span(c.study[c.study["scene"].isin(THICK)]["ycom_error"], ".2f"),)),
-    ("the chosen form {} 0.05); the thin steady states at those r {} with it ({} at r = 2.5 with the chosen form, "
-     "against {} for the paper form)", thin_steady_states),
-    ("`packing_drag` fits n_phi = {} (no gain: phi varies little in the bulk) and cross-validates {} than the paper "
-     "form, as `surface_bounded` does (the {} of the {})",
-     lambda c: (f"{round(form('packing_drag')['n_phi'], 2):g}", "worse" if cv("packing_drag") > cv("paper") else "better",
-                "worst" if by_cv()[-1] == "surface_bounded" else "not worst", in_words(len(c.forms)))),
-    ("`asymmetric+size_ratio` cross-validates {} the paper form and `asymmetric`, with k at its upper bound {} and c = {}",
-     lambda c: ("between" if cv("asymmetric") < cv("asymmetric+size_ratio") < cv("paper") else "not between",
-                f"{form('asymmetric+size_ratio')['k']:.2g}", f"{form('asymmetric+size_ratio')['c']:.2g}")),
-    ("r = 3 LNB at f_L^T 0.25 {} its goal with the chosen form",
-     lambda c: ("meets" if is_true(c.table["goal_met"])["r3-lnb-f0.25-reduced"] else "misses",)),
-    ("(the paper form gives {} there, `size_ratio` {})",
-     lambda c: tuple(f"{study(name, 'r3-lnb-f0.25-reduced'):.3f}" for name in ("paper", "size_ratio"))),
-    ("r = 2.5 LNB at f_L^T 0.5, also archived after the choice, is {} against {} for the paper form",
-     lambda c: (f"{c.table.at['r2.5-lnb-f0.50-reduced', 'ycom_error']:.3f}", f"{study('paper', 'r2.5-lnb-f0.50-reduced'):.3f}")),
+    ("the form closest on them is `{}` (worst {}), which cross-validated worse than {} others and is {} at r <= 2 ({})",
+     closest_on_thick),
+    ("the large-rich thick transients come closer ({} to {} of h at r = 2.5, {} to {} at r = 3, f_L^T 0.75)",
+     lambda c: campaign_change("r2.5-lnb-f0.75-reduced", "r3-lnb-f0.75-reduced")),
+    ("r = 1.5 LNB at f_L^T 0.25 now {} its goal ({} to {})",
+     lambda c: ("meets" if is_true(c.table["goal_met"])["r1.5-lnb-f0.25-reduced"] else "misses",
+                *campaign_change("r1.5-lnb-f0.25-reduced"))),
+    ("the small-rich ones at f_L^T 0.25 get worse ({} to {} at r = 2.5, {} to {} at r = 3, {} species)",
+     lambda c: (*campaign_change("r2.5-lnb-f0.25-reduced", "r3-lnb-f0.25-reduced"),
+                worse_species_of("r2.5-lnb-f0.25-reduced", "r3-lnb-f0.25-reduced"))),
+    ("the r = 2.25 f_L^T 0.25 training layer shows the same shortfall in training ({}, {} species)",
+     lambda c: (f"{c.table.at['steady-r2.25-lnb-f0.25-h14', 'ycom_error']:.3f}",
+                worse_species_of("steady-r2.25-lnb-f0.25-h14"))),
     ("interpolated by us between r = 1 (g = 1) and the paper's r = 1.5, {} at f_L 0.5", g_at_r125),
     ("the thick LNB transients at r = 2.5 and 3 with f_L^T 0.5 and 0.75 are {} of h off, {} species", thick_transients),
     ("does {} ({} and {} at r = 2.5, {} and {} at r = 3, f_L^T 0.5 and 0.75)", thick_one_way),
@@ -235,16 +263,19 @@ CLAIMS = [
      lambda c: (span(c.table[c.table["role"] == "check"]["v_x_profile_error"] * 100, ".0f"),)),
     ("This is part of the f_L profile error ({} at r <= 2, against a DEM seed noise of {})",
      lambda c: (span(held_back(tables.SMALL_R)["f_L_profile_error"], ".2f"), f"{held_back(tables.SMALL_R)['f_L_seed_noise'].max():.2f}")),
-    ("has the {} mean f_L profile error of the {} over the mixtures at r <= 2.5 in `closure_study.csv` ({}, against {} "
-     "for the chosen form) but cross-validated {} on ycom", surface_bounded_f_L),
+    ("`surface_bounded` form, which bounds v_seg there, fits ell = {} on this campaign's training scenes",
+     lambda c: (f"{round(form('surface_bounded')['ell'], 2):g}",)),
+    ("the smallest mean f_L profile error over the mixtures at r <= 2.5 in `closure_study.csv` is `{}`'s ({}, against "
+     "{} for the chosen form)", smallest_f_L),
     ("by the stated criterion (the `steady` column); {} has reached its steady state", steady_paper_scenes),
     ("{} thin mixtures ({} d, f_L^T {}, {} start, t_end {}) were run for the steady state", thin_mixtures),
     ("r = {} are steady by the criterion, r = {} not quite", steady_by_r),
     ("by more than the criterion's {} h; {} large spheres in the box",
      lambda c: (f"{DRIFT_TOLERANCE:g}", json.loads((tables.VALIDATION / "dem/steady-r2.5-mixed-f0.50-h16/run.json")
                                                    .read_text())["n_large"])),
-    ("b = {} at r = 1.5 and {} at r = 2, against {} on the monodisperse layers: the closure {} there. It {} to {} at "
-     "r = 2.5 and {} at r = 3", mixture_b),
+    ("b = {} at r = 1.5 and {} at r = 2, against {} on the monodisperse layers: the closure {} there", mixture_b),
+    ("(and {} at r = 2.25, f_L^T 0.25). It {} to {} at r = 2.5, {} at r = 2.75 (f_L^T 0.75) and {} at r = 3",
+     mixture_b_falls),
 ]
 
 
