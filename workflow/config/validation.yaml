@@ -5,6 +5,7 @@ scenes:
   - workflow/scenes/paper/reduced/*.yaml
   - workflow/scenes/validation/replica/*.yaml
   - workflow/scenes/validation/steady/*.yaml
+  - workflow/scenes/validation/holdout/*.yaml  # held back from both campaigns, run after the second was fixed
 replicas:  # second DEM seed of the training scene: the seed-to-seed DEM noise
   r1.5-lnb-f0.50-reduced-seed2: r1.5-lnb-f0.50-reduced
   r3-lnb-f0.50-reduced-seed2: r3-lnb-f0.50-reduced
