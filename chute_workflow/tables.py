@@ -39,7 +39,8 @@ SMALL_R = 2.0  # the goal 0.03 of h holds up to this size ratio (the validation 
 F_L_NOISE_GOAL = 1.5  # issue 9: f_L profile error at most 1.5 times the DEM seed noise at r <= 2
 G_TOLERANCE = 0.005  # DEM's g this close to the paper's counts as on it: half a per cent of phi
 LABELS = {"a": "a (stress anisotropy)", "b": "b (diffusivity)"}
-NUMBER_WORDS = ("none", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "eleven", "twelve")
+NUMBER_WORDS = ("none", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "eleven", "twelve",
+                "thirteen", "fourteen", "fifteen", "sixteen", "seventeen", "eighteen", "nineteen", "twenty")
 
 
 def markers(name: str) -> tuple[str, str]:

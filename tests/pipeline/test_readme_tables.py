@@ -215,6 +215,16 @@ def calibration_cost(c):
     return in_words(len(c.forms)), f"{seconds / 60:.0f}", str(runs)
 
 
+def fresh_held_back(c):
+    """The two layers run after the second campaign was fixed: its verdict on each, and the paper form's."""
+    names = ("r2.75-lnb-f0.50-h20", "r2.25-lnb-f0.75-h20")
+    met = is_true(c.table["goal_met"])
+    verdict = [("meets" if met[n] else "misses") for n in names]
+    return (verdict[0], f"{c.table.at[names[0], 'ycom_error']:.3f}", verdict[1],
+            f"{c.table.at[names[1], 'ycom_error']:.3f}", worse_species_of(names[1]),
+            in_words(len(c.calibration["training"])), *(f"{study('paper', n):.3f}" for n in names))
+
+
 # Each phrase the README states, with {} where a number (or a word that depends on one) stands,
 # and how the committed results give it. A phrase missing from the README fails the test.
 CLAIMS = [
@@ -252,6 +262,8 @@ CLAIMS = [
     ("the r = 2.25 f_L^T 0.25 training layer shows the same shortfall in training ({}, {} species)",
      lambda c: (f"{c.table.at['steady-r2.25-lnb-f0.25-h14', 'ycom_error']:.3f}",
                 worse_species_of("steady-r2.25-lnb-f0.25-h14"))),
+    ("`r2.75-lnb-f0.50-h20` {} its goal ({} of h) and `r2.25-lnb-f0.75-h20` {} it ({}, {} species; the paper form, "
+     "refitted on the same {} scenes, gives {} and {} there)", fresh_held_back),
     ("interpolated by us between r = 1 (g = 1) and the paper's r = 1.5, {} at f_L 0.5", g_at_r125),
     ("the thick LNB transients at r = 2.5 and 3 with f_L^T 0.5 and 0.75 are {} of h off, {} species", thick_transients),
     ("does {} ({} and {} at r = 2.5, {} and {} at r = 3, f_L^T 0.5 and 0.75)", thick_one_way),
