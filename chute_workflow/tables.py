@@ -484,6 +484,39 @@ def stability_table_markdown(cases: pd.DataFrame) -> str:
     return "\n".join(lines)
 
 
+def stability_summary_markdown(cases: pd.DataFrame) -> str:
+    """The stability suite in words: completion, conservation and bounds, cost, N against 2N,
+    and the 2N runs that did not finish."""
+    completed = ("steady", "transient", "at_rest", "no_steady_state")
+    statuses = cases["status"].value_counts()
+    flowing = cases[cases["status"].isin(("steady", "transient"))]
+    slow = cases[cases["wall_s"] > 1.0].sort_values("wall_s")
+    typical = flowing[flowing["wall_s"] <= 1.0]
+    lowest = cases.nsmallest(2, "f_min")
+    compared = cases[cases["status_2N"].isin(completed) & (cases["status_2N"] == cases["status"])]
+    unfinished = cases[~cases["status_2N"].isin(completed)]
+    every = "every case completes" if cases["status"].isin(completed).all() else "not every case completes"
+    lines = [_wrap(f"* **At N, {every}**: " + ", ".join(f"{n} `{s}`" for s, n in statuses.items()) + "; "
+                   + ("no NaN anywhere." if cases["finite"].map(_true).all() else "NaN in some case."), "  "),
+             _wrap(f"* **Conservation and bounds.** The conservation error is at most "
+                   f"{cases['conservation_error'].max():.0e}. f_L never falls below {cases['f_min'].min():.1e} (the "
+                   "CSV rounds its top to 1): the flux keeps the bounds exactly, a BDF step only to its atol; the "
+                   f"lowest are {_and([f'{c}' for c in lowest['case']])}.", "  "),
+             _wrap(f"* **Cost.** The flowing cases take {_range(typical['steps'], '.0f')} steps and "
+                   f"{_range(typical['wall_s'], '.1f')} s; over 1 s: " + ", ".join(
+                       f"{row['case']} ({row['steps']:.0f} steps, {row['wall_s']:.1f} s)" for _, row in slow.iterrows())
+                   + ".", "  "),
+             _wrap(f"* **N against 2N** ({len(compared)} cases): f_L differs by {_range(compared['diff_f'], '.1e')} RMS "
+                   f"and ycom_L by {_range(compared['diff_ycom'], '.1e')} d; v_avg by at most "
+                   f"{compared['diff_vavg'].max() * 100:.2f} %.", "  "),
+             _wrap(f"* **{in_words(len(unfinished)).capitalize()} 2N run{'s' if len(unfinished) != 1 else ''} did not "
+                   "finish**, each with its reason in run.json: " + "; ".join(
+                       f"{row['case']} at {2 * row['cells']:.0f} cells, `{row['status_2N']}` at t = "
+                       f"{row['t_reached_2N']:.3g}" + (f" ({row['message_2N']})" if isinstance(row["message_2N"], str) else "")
+                       for _, row in unfinished.iterrows()) + ".", "  ")]
+    return "\n".join(lines)
+
+
 def _yaml(path: Path) -> dict:
     return yaml.safe_load(path.read_text())
 
@@ -508,6 +541,7 @@ BLOCKS = {
         "model-speed": lambda: BLOCKS["README.md"]["model-speed"](),
         "error-table": lambda: error_table_markdown(pd.read_csv(BENCHMARKS / "continuum_error_vs_runtime.csv")),
         "stability-table": lambda: stability_table_markdown(pd.read_csv(BENCHMARKS / "stability.csv")),
+        "stability-summary": lambda: stability_summary_markdown(pd.read_csv(BENCHMARKS / "stability.csv")),
     },
     "docs/model.md": {
         "measured-values": lambda: measured_values_markdown(_yaml(CLOSURE_SET), pd.read_csv(RHEOLOGY_TABLE)),
