@@ -9,6 +9,7 @@ scenes:
 replicas:  # second DEM seed of the training scene: the seed-to-seed DEM noise
   r1.5-lnb-f0.50-reduced-seed2: r1.5-lnb-f0.50-reduced
   r3-lnb-f0.50-reduced-seed2: r3-lnb-f0.50-reduced
+  steady-r2.75-lnb-f0.75-h16-seed2: steady-r2.75-lnb-f0.75-h16
 # The box-size study (workflow/config/dem_box_size.yaml) measured what the reduced boxes cost
 # in accuracy: its table widens the DEM noise of the validation by the finite-size error.
 finite_size_table: results/box_study/validation/dem_box_size.csv
