@@ -31,7 +31,8 @@ class ModelPool:
 
     def __init__(self, workers: int = 1):
         self.workers = max(1, int(workers))
-        # fork: the workers inherit the imported solver, and nothing is pickled but the scenes
+        # fork: the workers inherit the imported solver instead of importing it again (the scenes
+        # go to them and the time series come back pickled); Linux, as the rest of the workflow
         self._pool = (ProcessPoolExecutor(self.workers, mp_context=multiprocessing.get_context("fork"))
                       if self.workers > 1 else None)
 
@@ -43,6 +44,6 @@ class ModelPool:
     def __enter__(self):
         return self
 
-    def __exit__(self, *exc):
-        if self._pool is not None:
-            self._pool.shutdown()
+    def __exit__(self, kind, value, traceback):
+        if self._pool is not None:  # on an error, the scenes not yet started are dropped
+            self._pool.shutdown(cancel_futures=kind is not None)

@@ -231,15 +231,15 @@ def closure_markdown(forms: pd.DataFrame, study: pd.DataFrame) -> str:
     """One row per segregation form: its constants, its cross-validation score (what chose the
     form) and, reported only, its worst training and held-back errors by size ratio."""
     lines = ["| form | fitted on the training scenes | CV score | training ycom, worst | held-back ycom, worst: "
-             "r <= 2 | r = 2.5 | r = 3 | held-back steady ycom, worst | chosen |",
+             "r <= 2 | 2 < r <= 2.5 | 2.5 < r <= 3 | held-back steady ycom, worst | chosen |",
              "|---|---|---|---|---|---|---|---|---|"]
     for _, row in forms.iterrows():
         form = row["form"]
         lines.append(
             f"| {form} | {_constants(row)} | {_num(row['cv_score'])} | {_num(_worst(study, form, 'training', 'ycom_error'))} | "
             f"{_num(_worst(study, form, 'held_back', 'ycom_error', lambda r: r <= 2))} | "
-            f"{_num(_worst(study, form, 'held_back', 'ycom_error', lambda r: r == 2.5))} | "
-            f"{_num(_worst(study, form, 'held_back', 'ycom_error', lambda r: r == 3))} | "
+            f"{_num(_worst(study, form, 'held_back', 'ycom_error', lambda r: 2 < r <= 2.5))} | "
+            f"{_num(_worst(study, form, 'held_back', 'ycom_error', lambda r: 2.5 < r <= 3))} | "
             f"{_num(_worst(study, form, 'held_back', 'steady_ycom_error'))} | "
             f"{'**yes**' if _true(row['chosen']) else '-'} |")
     return "\n".join(lines)
@@ -289,11 +289,13 @@ def _g_runs(group: pd.DataFrame) -> list[str]:
             + f" at f_L {run['low']:g} to {run['high']:g}" for run in runs]
 
 
-def solids_fraction_markdown(check: pd.DataFrame) -> str:
-    """Where DEM's g(f_L) lies against the paper's, by size ratio."""
+def solids_fraction_markdown(check: pd.DataFrame, table: pd.DataFrame) -> str:
+    """Where DEM's g(f_L) lies against the paper's, by size ratio (with the number of mixture
+    scenes at that ratio, from the validation table)."""
+    mixtures = table[table["role"] != "check"].groupby("size_ratio")["scene"].nunique()
     parts = []
     for ratio, group in check.groupby("size_ratio"):
-        scenes = _count(int(group["scenes"].max()), "scene")
+        scenes = _count(int(mixtures.get(ratio, group["scenes"].max())), "scene")
         if group["g_paper"].isna().all():
             parts.append(f"r = {ratio:g} ({scenes}; the paper gives no g there): within "
                          f"{(group['g_dem_mean'] - 1).abs().max():.3f} of 1.")
@@ -405,12 +407,14 @@ def model_speed_markdown(path: pd.DataFrame, oneway: pd.DataFrame, sweep: pd.Dat
     ours = next(v for k, v in row.items() if k.startswith("our banded BDF"))
     plain = next(v for k, v in row.items() if k.startswith("solve_ivp"))
     whole, solver = plain["wall_s"] / user["wall_s"], plain["wall_s"] / ours["wall_s"]
-    now, former, two_way = (oneway.iloc[i] for i in range(3))
+    by_label = oneway.set_index("what")
+    now, former, two_way = (by_label.loc[next(w for w in by_label.index if w.startswith(start))]
+                            for start in ("one-way, v(t) now", "one-way, former rule", "two-way"))
     s = sweep.iloc[0]
     statuses = ", ".join(f"{n} {name}" for name, n in sorted(json.loads(s["statuses"]).items(), key=lambda x: -x[1]))
     at = errors[(errors["cells"] == 200) & (errors["rtol"] == 1e-6)].set_index("scheme")
     muscl = errors[(errors["scheme"] == "muscl") & (errors["rtol"] == 1e-6)].set_index("cells")["err_ycom"]
-    order = math.log2(muscl[100] / muscl[200])
+    order = math.log(muscl[100] / muscl[200]) / math.log(200 / 100)
     lines = ["| what | figure | command |", "|---|---|---|",
              "| the user's path: `python -m continuum` on the reference case (`workflow/scenes/default/r1.5-lnb-f0.50-model.yaml`, "
              "r = 1.5 LNB, 24 d, 200 cells, t = 0..6000) with outputs every 2 (600 200 profile rows, 59 MB), a process, default "
@@ -454,7 +458,7 @@ def error_table_markdown(errors: pd.DataFrame) -> str:
         return f"| {label} | " + " | ".join(values) + " |"
 
     walls = [f"{at.loc[n, ('wall_s', 'muscl')]:.2g} / {at.loc[n, ('wall_s', 'upwind')]:.2g}" for n in cells]
-    orders = {scheme: [math.log2(at.loc[a, ("err_ycom", scheme)] / at.loc[b, ("err_ycom", scheme)])
+    orders = {scheme: [math.log(at.loc[a, ("err_ycom", scheme)] / at.loc[b, ("err_ycom", scheme)]) / math.log(b / a)
                        for a, b in zip(cells, cells[1:])] for scheme in ("muscl", "upwind")}
     lines = ["| cells | " + " | ".join(str(n) for n in cells) + " |", "|---" * (len(cells) + 1) + "|",
              row("err_ycom, `muscl` (d)", "err_ycom", "muscl", lambda v: f"{v:.2g}"),
@@ -462,7 +466,9 @@ def error_table_markdown(errors: pd.DataFrame) -> str:
              row("err_f, `muscl`", "err_f", "muscl", lambda v: f"{v:.2g}"),
              row("err_f, `upwind`", "err_f", "upwind", lambda v: f"{v:.2g}"),
              "| wall s at rtol 1e-6, `muscl` / `upwind` | " + " | ".join(walls) + " |", "",
-             _wrap("Observed order of ycom_L between successive cell counts: "
+             _wrap("A `muscl` run costs " + _range(at[("wall_s", "muscl")] / at[("wall_s", "upwind")], ".1f")
+                   + " times an `upwind` run at the same cells (rtol 1e-6). Observed order of ycom_L between "
+                   "successive cell counts: "
                    + ", ".join(f"{o:.1f}" for o in orders["muscl"]) + " with `muscl`, "
                    + ", ".join(f"{o:.1f}" for o in orders["upwind"]) + " with `upwind`.")]
     return "\n".join(lines)
@@ -530,7 +536,7 @@ BLOCKS = {
         "validation-table": lambda: validation_markdown(pd.read_csv(TABLE)),
         "validation-summary": lambda: validation_summary_markdown(pd.read_csv(TABLE), _yaml(CALIBRATION)),
         "dem-noise": lambda: noise_markdown(pd.read_csv(NOISE_TABLE), pd.read_csv(TABLE)),
-        "solids-fraction": lambda: solids_fraction_markdown(pd.read_csv(SOLIDS_TABLE)),
+        "solids-fraction": lambda: solids_fraction_markdown(pd.read_csv(SOLIDS_TABLE), pd.read_csv(TABLE)),
         "box-size": lambda: box_size_markdown(pd.read_csv(BOX_TABLE)),
         "campaigns": lambda: campaigns_markdown(pd.read_csv(FIRST_CAMPAIGN / "validation_metrics.csv"), pd.read_csv(TABLE),
                                                 _yaml(FIRST_CAMPAIGN / "calibration.yaml"), _yaml(CALIBRATION)),

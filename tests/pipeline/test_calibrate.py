@@ -154,3 +154,24 @@ def test_the_calibration_is_the_same_on_one_worker_and_on_two(tmp_path):
                             table.read_text())
     assert results[1] == results[2]
     assert results[1][0]["c"] == pytest.approx(2.0, rel=0.05)
+
+
+def test_a_model_run_that_stops_short_scores_as_failed_not_as_a_shape_error(tmp_path):
+    """A run that ends before the DEM's last time (status stopped) gives fewer residuals than
+    the DEM has times: it is scored as failed, one layer height per species, with the length
+    every other run of that scene has, so the least squares goes on."""
+    case = synthetic_training(tmp_path, {"c": 2.0})
+    dem_series, dem_profiles = pd.read_csv(case["dem_timeseries"]), pd.read_csv(case["dem_profiles"])
+
+    class StopsHalfway:
+        def map(self, scenes):
+            return [{"status": "stopped", "message": "wall-clock limit",
+                     "series": dem_series.iloc[: len(dem_series) // 2]} for _ in scenes]
+    count = int(dem_series[["ycom_L", "ycom_S"]].notna().sum().sum())
+    trace = []
+    evaluator = calibrate.Evaluator([dict(name="s", raw={}, dem_series=dem_series, dem_profiles=dem_profiles,
+                                          residual_count=count)], trace, StopsHalfway())
+    values = evaluator.residuals_of(["s"], "paper", {"c": 2.0}, "all")
+    assert values.size == count
+    assert float(np.sum(values ** 2)) == pytest.approx(2.0)  # FAILED_RESIDUAL^2, per species
+    assert trace[0]["objective"] == pytest.approx(2.0)

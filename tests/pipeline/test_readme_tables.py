@@ -17,6 +17,8 @@ from chute_workflow.tables import (BLOCKS, closure_markdown, in_words, markers, 
 from continuum.dilatancy import g_of_f
 from tests.helpers import REPO
 
+LARGE_RICH = ("r2.5-lnb-f0.75-reduced", "r3-lnb-f0.75-reduced")
+SMALL_RICH = ("r2.5-lnb-f0.25-reduced", "r3-lnb-f0.25-reduced")
 THICK = ("r2.5-lnb-f0.50-reduced", "r2.5-lnb-f0.75-reduced", "r3-lnb-f0.50-reduced", "r3-lnb-f0.75-reduced")
 ORDINALS = ("first", "second", "third", "fourth", "fifth", "sixth")
 
@@ -179,12 +181,20 @@ def campaign_change(*names):
                  for value in (first.at[name, "ycom_error"], committed().table.at[name, "ycom_error"]))
 
 
+def direction(names, closer: str, further: str) -> str:
+    """`closer` where this campaign's error is the smaller on every scene named, `further` where
+    the larger on every one, else "mixed"."""
+    first, now = first_campaign().table, committed().table
+    change = [now.at[n, "ycom_error"] - first.at[n, "ycom_error"] for n in names]
+    return closer if all(d < 0 for d in change) else further if all(d > 0 for d in change) else "mixed"
+
+
 def at_bound(c):
     from chute_workflow.calibration_search import bounds
     k, (low, high) = chosen()["k"], bounds("k")
     where = "the upper bound" if math.isclose(k, high, abs_tol=1e-3) else "the lower bound" if math.isclose(
         k, low, abs_tol=1e-3) else "inside the bounds"
-    return f"{k:.0f}", where, f"{1 + k:.0f}"
+    return f"{k:.0f}", where, "at least" if where == "the upper bound" else "about", f"{1 + k:.0f}"
 
 
 def worse_species_of(*names):
@@ -212,7 +222,9 @@ def smallest_f_L(c):
 def calibration_cost(c):
     seconds = pd.read_csv(tables.VALIDATION / "benchmarks/calibrate.tsv", sep="\t")["s"].iloc[0]
     runs = len(pd.read_csv(tables.VALIDATION / "calibration_trace.csv"))
-    return in_words(len(c.forms)), f"{seconds / 60:.0f}", str(runs)
+    rule = (REPO / "workflow/rules/validation.smk").read_text().split("rule calibrate:")[1].split("\nrule ")[0]
+    threads = int(rule.split("threads:")[1].split()[0])
+    return in_words(len(c.forms)), f"{seconds / 60:.0f}", str(runs), in_words(threads)
 
 
 def fresh_held_back(c):
@@ -233,32 +245,35 @@ CLAIMS = [
                 else "not well above", f"{c.fit.at['a', 'check']:.3f}")),
     ("the binned sigma_yy exceeds the overburden weight by about {} % (layer means",
      lambda c: (span((c.points.groupby("angle_deg")["sigma_yy_balance_ratio"].mean().dropna() - 1) * 100, ".0f"),)),
-    ("the calibration of {} forms with cross-validation took {} min, {} model runs two at a time", calibration_cost),
+    ("the calibration of {} forms with cross-validation took {} min, {} model runs {} at a time", calibration_cost),
     ("Each form fitted on the {} training scenes", lambda c: (in_words(len(c.calibration["training"])),)),
     ("`{}` (S = 1 + k f_L) has the lowest cross-validation score ({}, against {} for the paper form)",
      lambda c: (by_cv()[0], f"{cv(by_cv()[0]):.3f}", f"{cv('paper'):.3f}")),
     ("Its k lands at {}, {} of the search (`chute_workflow/calibration_search.py`): the fit wants the flux in a "
-     "large-rich region at least {} times", at_bound),
+     "large-rich region {} {} times", at_bound),
     ("whose training scenes all had f_L^T = 0.5, put k at {}, the other end",
      lambda c: (f"{first_campaign().calibration['params']['k']:.2f}",)),
     ("`percolation` (S = 1 + k_r (r - 1) f_L) cross-validates {} alone; beside `asymmetric` its k_r comes out at {} "
-     "and the pair cross-validates {}",
+     "and the pair cross-validates {}, {} than `asymmetric` alone",
      lambda c: (f"{cv('percolation'):.3f}", f"{form('asymmetric+percolation')['k_r']:.2f}",
-                f"{cv('asymmetric+percolation'):.3f}")),
+                f"{cv('asymmetric+percolation'):.3f}",
+                "no better" if cv("asymmetric+percolation") >= cv("asymmetric") else "better")),
+    ("`packing_drag` cross-validates {} than the paper form ({} against {}) and `surface_bounded` fits ell = {}",
+     lambda c: ("worse" if cv("packing_drag") > cv("paper") else "better", f"{cv('packing_drag'):.3f}",
+                f"{cv('paper'):.3f}", f"{round(form('surface_bounded')['ell'], 2):g}")),
     ("`asymmetric+size_ratio` adds q = {}, near the paper's 0, and cross-validates {}",
      lambda c: (f"{form('asymmetric+size_ratio')['q']:.2f}", f"{cv('asymmetric+size_ratio'):.3f}")),
     ("{} form meets 0.03 on every held-back mixture at r <= 2 (the best worst case is {}, `{}`)", best_worst_case),
     ("stay {} of h off with every form", lambda c: (span(c.study[c.study["scene"].isin(THICK)]["ycom_error"], ".2f"),)),
     ("the form closest on them is `{}` (worst {}), which cross-validated worse than {} others and is {} at r <= 2 ({})",
      closest_on_thick),
-    ("the large-rich thick transients come closer ({} to {} of h at r = 2.5, {} to {} at r = 3, f_L^T 0.75)",
-     lambda c: campaign_change("r2.5-lnb-f0.75-reduced", "r3-lnb-f0.75-reduced")),
+    ("the large-rich thick transients come {} ({} to {} of h at r = 2.5, {} to {} at r = 3, f_L^T 0.75)",
+     lambda c: (direction(LARGE_RICH, "closer", "further off"), *campaign_change(*LARGE_RICH))),
     ("r = 1.5 LNB at f_L^T 0.25 now {} its goal ({} to {})",
      lambda c: ("meets" if is_true(c.table["goal_met"])["r1.5-lnb-f0.25-reduced"] else "misses",
                 *campaign_change("r1.5-lnb-f0.25-reduced"))),
-    ("the small-rich ones at f_L^T 0.25 get worse ({} to {} at r = 2.5, {} to {} at r = 3, {} species)",
-     lambda c: (*campaign_change("r2.5-lnb-f0.25-reduced", "r3-lnb-f0.25-reduced"),
-                worse_species_of("r2.5-lnb-f0.25-reduced", "r3-lnb-f0.25-reduced"))),
+    ("the small-rich ones at f_L^T 0.25 get {} ({} to {} at r = 2.5, {} to {} at r = 3, {} species)",
+     lambda c: (direction(SMALL_RICH, "better", "worse"), *campaign_change(*SMALL_RICH), worse_species_of(*SMALL_RICH))),
     ("the r = 2.25 f_L^T 0.25 training layer shows the same shortfall in training ({}, {} species)",
      lambda c: (f"{c.table.at['steady-r2.25-lnb-f0.25-h14', 'ycom_error']:.3f}",
                 worse_species_of("steady-r2.25-lnb-f0.25-h14"))),
@@ -361,7 +376,10 @@ def test_the_solids_fraction_bullet_groups_neighbouring_bins_by_side():
     check = pd.DataFrame([dict(size_ratio=2.0, f_L_low=low, f_L_high=low + 0.1, g_dem_mean=1.0 + d, g_paper=1.0, scenes=2)
                           for low, d in ((0.0, -0.02), (0.1, -0.01), (0.2, 0.001), (0.3, 0.03))]
                          + [dict(size_ratio=1.25, f_L_low=0.0, f_L_high=0.1, g_dem_mean=1.004, g_paper=math.nan, scenes=1)])
-    text = flat(solids_fraction_markdown(check))
+    # the scene count is that of the validation table's mixtures at each r, not of the fullest bin
+    table = pd.DataFrame([dict(scene=name, role=role, size_ratio=r) for name, role, r in
+                          (("a", "held_back", 2.0), ("b", "training", 2.0), ("c", "held_back", 1.25), ("m", "check", 1.25))])
+    text = flat(solids_fraction_markdown(check, table))
     assert "r = 1.25 (one scene; the paper gives no g there): within 0.004 of 1." in text
     assert "r = 2 (two scenes): below by 0.010 to 0.020 at f_L 0 to 0.2, on at f_L 0.2 to 0.3, above by 0.030 at f_L 0.3 to 0.4." in text
 

@@ -93,7 +93,8 @@ def code_commit(repo=Path(__file__).resolve().parents[2]) -> str:
     def git(*args):
         return subprocess.run(["git", "-C", str(repo), *args], capture_output=True, text=True, check=True).stdout.strip()
     try:
-        dirty = git("status", "--porcelain", "--untracked-files=no", "--", "continuum", "chute_core", "workflow")
+        dirty = git("status", "--porcelain", "--untracked-files=no", "--", "continuum", "chute_core", "chute_workflow",
+                    "workflow")
         return git("rev-parse", "HEAD") + ("-dirty" if dirty else "")
     except (OSError, subprocess.CalledProcessError):
         return "unknown (no git checkout)"
@@ -117,7 +118,7 @@ def ycom_change_error(model_series, dem_series, height):
     return float(np.sum(change_residuals(model_series, dem_series, height) ** 2))
 
 
-FAILED_RESIDUAL = 1.0  # a failed model run scores as a ycom change error of a whole layer height
+FAILED_RESIDUAL = 1.0  # a failed model run scores as a ycom change error of a whole layer height, per species
 
 
 class Evaluator:
@@ -137,11 +138,13 @@ class Evaluator:
                        params={**self.cases[name]["raw"].get("params", {}), **params}) for name in todo]
         for name, result in zip(todo, self.pool.map(scenes)):
             case = self.cases[name]
-            if result["status"] == "failed":
-                logging.warning("%s, form %s, %s: model run failed: %s", name, form, params, result["message"])
-                values = np.full(case["residual_count"], FAILED_RESIDUAL)
-            else:
-                values = change_residuals(result["series"], case["dem_series"], layer_height(case["dem_profiles"]))
+            count = case["residual_count"]
+            values = (None if result["status"] == "failed" else
+                      change_residuals(result["series"], case["dem_series"], layer_height(case["dem_profiles"])))
+            if values is None or values.size != count:  # failed, or stopped short of the DEM's times
+                logging.warning("%s, form %s, %s: model run %s (%s): scored as failed", name, form, params,
+                                result["status"], result["message"])
+                values = np.full(count, FAILED_RESIDUAL / math.sqrt(count / 2))
             self.cache[keys[name]] = values
             self.trace.append(dict(form=form, fold=fold, scene=name, **params, objective=float(np.sum(values ** 2))))
             logging.info("run %d: %s, form %s (%s), %s: objective %.4g", len(self.trace), name, form, fold,
@@ -271,7 +274,9 @@ def main(training, fixed, out_yaml, out_trace, forms=None, max_evaluations=60, m
                               if "profile_csv" in raw["initial"] else raw["initial"])
             dem_series = pd.read_csv(case["dem_timeseries"])
             cases.append(dict(name=case["name"], raw=raw, dem_profiles=pd.read_csv(case["dem_profiles"]),
-                              dem_series=dem_series, residual_count=2 * len(dem_series)))
+                              dem_series=dem_series,
+                              # one residual per species and DEM time with a value (change_residuals)
+                              residual_count=int(dem_series[["ycom_L", "ycom_S"]].notna().sum().sum())))
         with ModelPool(workers) as pool:
             evaluator = Evaluator(cases, trace, pool)
             rows = [study_form(evaluator, form, list(names), fixed, names_of_training, max_evaluations)
