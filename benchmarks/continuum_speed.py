@@ -11,8 +11,8 @@ and error against run time for both segregation schemes.
    ``python -c pass`` and ``python -c "import continuum"`` (start-up and import), and a plain
    scipy.integrate.solve_ivp(method="BDF") with its dense finite-difference Jacobian on the
    same semi-discretisation (default scheme), in-process, no averaging and no files (so the
-   ratio understates what a plain solver costs a user), and our banded BDF on the same terms
-   (best of three): solver against solver. Writes
+   ratio understates what a plain solver costs a user), and our banded BDF on the same terms:
+   solver against solver, best of three each, wall and CPU over the solve alone. Writes
    results/benchmarks/continuum_speed_baseline.csv.
 2. Error against run time: cells 25 ... 1600 at rtol 1e-4 and 1e-6, for the schemes muscl
    (second order, the default) and upwind (first order), against a converged reference
@@ -79,7 +79,7 @@ def kept_times(scene):
 
 
 def run_ours(cells: int, rtol: float, scheme: str = "muscl"):
-    """(wall s, kept states (k, n), statistics) for our solver on the reference case."""
+    """(wall s, kept states (k, n), statistics, model, CPU s of the solve) for our solver on the reference case."""
     scene, model, state0 = make_model(cells, scheme)
     times, keep = kept_times(scene)
     kept_index = np.cumsum(keep) - 1
@@ -89,23 +89,24 @@ def run_ours(cells: int, rtol: float, scheme: str = "muscl"):
         sel = keep[first:first + len(ts)]
         states[kept_index[first:first + len(ts)][sel]] = ys[sel]
     integrator = BandedBDF(model.rhs, model.jacobian, model.bandwidth, rtol, ATOL, first_step=1e-3)
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), time.process_time()
     integrator.run(0.0, state0, scene.t_end, times, collect)
-    return time.perf_counter() - start, states, integrator.stats, model
+    return time.perf_counter() - start, states, integrator.stats, model, time.process_time() - cpu
 
 
 def run_scipy(cells: int, rtol: float):
     """solve_ivp BDF with its own dense finite-difference Jacobian, the plain way."""
     scene, model, state0 = make_model(cells)
     times, keep = kept_times(scene)
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), time.process_time()
     sol = solve_ivp(model.rhs, (0.0, scene.t_end), state0, method="BDF", t_eval=times, rtol=rtol, atol=ATOL)
-    return time.perf_counter() - start, sol.y.T[keep], sol, model
+    return time.perf_counter() - start, sol.y.T[keep], sol, model, time.process_time() - cpu
 
 
 def best_of(runs: int, fn):
-    results = [fn() for _ in range(runs)]
-    return min(r[0] for r in results), results[0]
+    """(wall s, result) of the fastest of `runs` calls; each result starts with its wall s."""
+    best = min((fn() for _ in range(runs)), key=lambda result: result[0])
+    return best[0], best
 
 
 def process_time(argv: list[str], runs: int = 3) -> tuple[float, float]:
@@ -168,12 +169,11 @@ def baseline_table():
         size = (Path(work) / "out" / "profiles.csv").stat().st_size
         lines = sum(1 for _ in open(Path(work) / "out" / "profiles.csv")) - 1
         print(f"  profiles.csv: {lines} rows, {size / 1e6:.1f} MB")
-    # the two solvers alike: same semi-discretisation, rtol, output times; no averaging, no files
+    # the two solvers alike: same semi-discretisation, rtol, output times, best of three, wall and
+    # CPU over the solve alone; no averaging, no files
     for label, solve in ((OUR_SOLVE, lambda: run_ours(200, 1e-6)), (SCIPY_SOLVE, lambda: run_scipy(200, 1e-6))):
-        runs = 3 if label == OUR_SOLVE else 1
-        start = time.process_time()
-        wall, result = best_of(runs, solve)
-        cpu = (time.process_time() - start) / runs
+        wall, result = best_of(3, solve)
+        cpu = result[4]
         evaluations = result[2].rhs_evaluations if label == OUR_SOLVE else result[2].nfev
         rows.append(dict(what=label, wall_s=wall, cpu_s=cpu, rhs_evaluations=evaluations))
         print(f"  {label:46s} wall {wall:7.3f} s   cpu {cpu:7.3f} s   rhs evals {evaluations}")
@@ -192,12 +192,12 @@ def baseline_table():
 
 def error_vs_runtime(cells_list, rtols, reference_cells, reference_rtol):
     print(f"== error against run time (reference: {reference_cells} cells, muscl, rtol {reference_rtol:g})")
-    _, ref_states, _, ref_model = run_ours(reference_cells, reference_rtol)
+    _, ref_states, _, ref_model, _ = run_ours(reference_cells, reference_rtol)
     rows = []
     for scheme in ("muscl", "upwind"):
         for cells in cells_list:
             for rtol in rtols:
-                wall, states, stats, model = run_ours(cells, rtol, scheme)
+                wall, states, stats, model, _ = run_ours(cells, rtol, scheme)
                 err_f, err_v, err_y = errors(model, states, ref_model, ref_states)
                 rows.append(dict(scheme=scheme, cells=cells, rtol=rtol, reference_cells=reference_cells,
                                  wall_s=wall, steps=stats.steps,

@@ -25,11 +25,15 @@ ORDINALS = ("first", "second", "third", "fourth", "fifth", "sixth")
 
 @cache
 def committed() -> SimpleNamespace:
+    table = pd.read_csv(tables.TABLE).set_index("scene", drop=False)
+    diffusivity = pd.read_csv(tables.VALIDATION / "mixture_diffusivity.csv")
+    replicas = set(table.loc[table["role"] == "replica", "scene"])
     return SimpleNamespace(
-        table=pd.read_csv(tables.TABLE).set_index("scene", drop=False), forms=pd.read_csv(tables.FORMS_TABLE),
+        table=table, forms=pd.read_csv(tables.FORMS_TABLE),
         study=pd.read_csv(tables.STUDY_TABLE), fit=pd.read_csv(tables.RHEOLOGY_TABLE).set_index("parameter"),
         points=pd.read_csv(tables.RHEOLOGY_POINTS), noise=pd.read_csv(tables.NOISE_TABLE),
-        diffusivity=pd.read_csv(tables.VALIDATION / "mixture_diffusivity.csv").set_index("size_ratio"),
+        # the README quotes each mixture's own run; a seed replica's b is not quoted
+        diffusivity=diffusivity[~diffusivity["scene"].isin(replicas)].set_index("size_ratio"),
         calibration=yaml.safe_load(tables.CALIBRATION.read_text()))
 
 
