@@ -104,9 +104,8 @@ def run_scipy(cells: int, rtol: float):
 
 
 def best_of(runs: int, fn):
-    """(wall s, result) of the fastest of `runs` calls; each result starts with its wall s."""
-    best = min((fn() for _ in range(runs)), key=lambda result: result[0])
-    return best[0], best
+    """The result of the fastest of `runs` calls; each result starts with its wall s."""
+    return min((fn() for _ in range(runs)), key=lambda result: result[0])
 
 
 def process_time(argv: list[str], runs: int = 3) -> tuple[float, float]:
@@ -172,8 +171,8 @@ def baseline_table():
     # the two solvers alike: same semi-discretisation, rtol, output times, best of three, wall and
     # CPU over the solve alone; no averaging, no files
     for label, solve in ((OUR_SOLVE, lambda: run_ours(200, 1e-6)), (SCIPY_SOLVE, lambda: run_scipy(200, 1e-6))):
-        wall, result = best_of(3, solve)
-        cpu = result[4]
+        result = best_of(3, solve)
+        wall, cpu = result[0], result[4]
         evaluations = result[2].rhs_evaluations if label == OUR_SOLVE else result[2].nfev
         rows.append(dict(what=label, wall_s=wall, cpu_s=cpu, rhs_evaluations=evaluations))
         print(f"  {label:46s} wall {wall:7.3f} s   cpu {cpu:7.3f} s   rhs evals {evaluations}")

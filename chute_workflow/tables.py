@@ -32,6 +32,7 @@ CLOSURE_SET = ROOT / "continuum/closure_sets/calibrated.yaml"
 BOX_TABLE = ROOT / "results/box_study/validation/dem_box_size.csv"
 BENCHMARKS = ROOT / "results/benchmarks"
 FIRST_CAMPAIGN = VALIDATION / "first_campaign"
+COMPLETED = ("steady", "transient", "at_rest", "no_steady_state")  # the model statuses of a finished run
 IDLE_LOAD = 1.0  # a 1-minute load average below this on the 2 cores: "idle" beside a timing
 CORES = (1, 2, 16, 64)  # the core counts the cost of the largest box to steady state is given for
 
@@ -398,18 +399,21 @@ def _met(met: bool) -> str:
     return "met" if met else "not met"
 
 
+def _labelled(table: pd.DataFrame, label: str) -> pd.Series:
+    """The one row of a benchmark table whose `what` starts with `label`."""
+    rows = table[table["what"].str.startswith(label)]
+    if len(rows) != 1:
+        raise ValueError(f"benchmark table: {len(rows)} rows whose 'what' starts with {label!r}, not one")
+    return rows.iloc[0]
+
+
 def model_speed_markdown(path: pd.DataFrame, oneway: pd.DataFrame, sweep: pd.DataFrame,
                          errors: pd.DataFrame) -> str:
     """The model's speed table (issue 10 goals) from the committed benchmark tables."""
-    row = path.set_index("what").T.to_dict()
-    user = next(v for k, v in row.items() if k.startswith("python -m continuum"))
-    start, imports = row["python start-up (python -c pass)"], row["import continuum"]
-    ours = next(v for k, v in row.items() if k.startswith("our banded BDF"))
-    plain = next(v for k, v in row.items() if k.startswith("solve_ivp"))
+    user, start, imports, ours, plain = (_labelled(path, label) for label in (
+        "python -m continuum", "python start-up", "import continuum", "our banded BDF", "solve_ivp"))
     whole, solver = plain["wall_s"] / user["wall_s"], plain["wall_s"] / ours["wall_s"]
-    by_label = oneway.set_index("what")
-    now, former, two_way = (by_label.loc[next(w for w in by_label.index if w.startswith(start))]
-                            for start in ("one-way, v(t) now", "one-way, former rule", "two-way"))
+    now, former, two_way = (_labelled(oneway, label) for label in ("one-way, v(t) now", "one-way, former rule", "two-way"))
     s = sweep.iloc[0]
     statuses = ", ".join(f"{n} {name}" for name, n in sorted(json.loads(s["statuses"]).items(), key=lambda x: -x[1]))
     at = errors[(errors["cells"] == 200) & (errors["rtol"] == 1e-6)].set_index("scheme")
@@ -476,14 +480,13 @@ def error_table_markdown(errors: pd.DataFrame) -> str:
 
 def stability_table_markdown(cases: pd.DataFrame) -> str:
     """The stability suite: each case at N cells against 2N (benchmarks/stability.py)."""
-    completed = ("steady", "transient", "at_rest", "no_steady_state")
     lines = ["| case (N) | what | status N / 2N | wall N (s) | steps | rejected | conservation | "
              "min f_L / max f_L - 1 | diff_f | diff_ycom (d) | diff_vavg |", "|---" * 11 + "|"]
     for _, c in cases.iterrows():
         status = c["status"] if c["status_2N"] == c["status"] else f"{c['status']} / **{c['status_2N']}**"
         bounds = ("(no species eq.)" if pd.isna(c["f_min"])
                   else f"{c['f_min']:.0e} / {c['f_max'] - 1:+.0e}")
-        compared = c["status_2N"] in completed
+        compared = c["status_2N"] in COMPLETED
         diffs = [f"{c[name]:.1e}" if compared else "n/a" for name in ("diff_f", "diff_ycom", "diff_vavg")]
         lines.append(f"| {c['case']} ({c['cells']:.0f}) | {c['what']} | {status} | {c['wall_s']:.2f} | {c['steps']:.0f} | "
                      f"{c['rejected']:.0f} | {c['conservation_error']:.0e} | {bounds} | " + " | ".join(diffs) + " |")
@@ -493,15 +496,14 @@ def stability_table_markdown(cases: pd.DataFrame) -> str:
 def stability_summary_markdown(cases: pd.DataFrame) -> str:
     """The stability suite in words: completion, conservation and bounds, cost, N against 2N,
     and the 2N runs that did not finish."""
-    completed = ("steady", "transient", "at_rest", "no_steady_state")
     statuses = cases["status"].value_counts()
     flowing = cases[cases["status"].isin(("steady", "transient"))]
     slow = cases[cases["wall_s"] > 1.0].sort_values("wall_s")
     typical = flowing[flowing["wall_s"] <= 1.0]
     lowest = cases.nsmallest(2, "f_min")
-    compared = cases[cases["status_2N"].isin(completed) & (cases["status_2N"] == cases["status"])]
-    unfinished = cases[~cases["status_2N"].isin(completed)]
-    every = "every case completes" if cases["status"].isin(completed).all() else "not every case completes"
+    compared = cases[cases["status_2N"].isin(COMPLETED) & (cases["status_2N"] == cases["status"])]
+    unfinished = cases[~cases["status_2N"].isin(COMPLETED)]
+    every = "every case completes" if cases["status"].isin(COMPLETED).all() else "not every case completes"
     lines = [_wrap(f"* **At N, {every}**: " + ", ".join(f"{n} `{s}`" for s, n in statuses.items()) + "; "
                    + ("no NaN anywhere." if cases["finite"].map(_true).all() else "NaN in some case."), "  "),
              _wrap(f"* **Conservation and bounds.** The conservation error is at most "

@@ -110,13 +110,13 @@ def test_a_drag_that_grows_with_r_gives_a_less_segregated_steady_state(scene_fac
 def test_percolation_speeds_the_early_sinking_of_small_spheres_into_a_large_layer(scene_factory, tmp_path):
     """LNB at r = 3: k_r > 0 makes the flux larger where large spheres dominate, so small spheres
     that reach the large layer keep falling; the small species' centre of mass drops faster
-    early on, and the large solid is conserved. k_r = 0 is the paper."""
+    early on. k_r = 0 is the paper."""
     scene = dict(closures="paper", size_ratio=3.0, initial="lnb", t_end=100.0, output_every=50.0,
-                 continuum={"cells": 40}, params={"c": 3.0})
+                 continuum={"cells": 40})
     drop = {}
     for k_r in (0.0, 2.0):
         out = tmp_path / f"k_r{k_r}"
-        run_scene(scene_factory(**dict(scene, segregation_form="percolation", params={"c": 3.0, "k_r": k_r})), out)
+        run_scene(scene_factory(**scene, segregation_form="percolation", params={"c": 3.0, "k_r": k_r}), out)
         ycom_small = np.loadtxt(out / "timeseries.csv", delimiter=",", skiprows=1, usecols=3)
         drop[k_r] = ycom_small[0] - ycom_small[-1]
     assert drop[0.0] > 0.0

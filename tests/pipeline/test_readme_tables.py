@@ -12,6 +12,7 @@ import yaml
 
 from chute_core.steady import DRIFT_TOLERANCE
 from chute_workflow import tables
+from chute_workflow.calibration_search import bounds
 from chute_workflow.tables import (BLOCKS, closure_markdown, in_words, markers, noise_markdown, rheology_markdown,
                                    solids_fraction_markdown, validation_markdown, value_with_error, with_blocks)
 from continuum.dilatancy import g_of_f
@@ -20,7 +21,6 @@ from tests.helpers import REPO
 LARGE_RICH = ("r2.5-lnb-f0.75-reduced", "r3-lnb-f0.75-reduced")
 SMALL_RICH = ("r2.5-lnb-f0.25-reduced", "r3-lnb-f0.25-reduced")
 THICK = ("r2.5-lnb-f0.50-reduced", "r2.5-lnb-f0.75-reduced", "r3-lnb-f0.50-reduced", "r3-lnb-f0.75-reduced")
-ORDINALS = ("first", "second", "third", "fourth", "fifth", "sixth")
 
 
 @cache
@@ -69,11 +69,6 @@ def compared(r_max=math.inf, r_min=0.0) -> pd.DataFrame:
 
 def span(values, fmt) -> str:
     return tables._range(list(values), fmt)
-
-
-def ranked_on(scene_name: str) -> list:
-    """The forms from best to worst on one scene's ycom error."""
-    return sorted(committed().forms["form"], key=lambda name: study(name, scene_name))
 
 
 def by_cv() -> list:
@@ -172,6 +167,7 @@ def g_at_r125(c):
     return (f"{g_of_f(0.5, params['a0'], params['a1']):.3f}",)
 
 
+@cache
 def first_campaign() -> SimpleNamespace:
     folder = tables.FIRST_CAMPAIGN
     return SimpleNamespace(table=pd.read_csv(folder / "validation_metrics.csv").set_index("scene"),
@@ -194,7 +190,6 @@ def direction(names, closer: str, further: str) -> str:
 
 
 def at_bound(c):
-    from chute_workflow.calibration_search import bounds
     k, (low, high) = chosen()["k"], bounds("k")
     where = "the upper bound" if math.isclose(k, high, abs_tol=1e-3) else "the lower bound" if math.isclose(
         k, low, abs_tol=1e-3) else "inside the bounds"
