@@ -86,6 +86,9 @@ def format_g8(values) -> np.ndarray:
 
 def _column_text(values: np.ndarray) -> np.ndarray:
     """(n, width) uint8 text of one column: floats as %.8g, integers and strings as they are."""
+    if values.ndim == 1 and len(values) > 1 and values.strides[0] == 0:  # one value broadcast (the source)
+        row = _column_text(values[:1])
+        return np.broadcast_to(row, (len(values), row.shape[1]))
     if values.dtype.kind == "O":  # pandas' object columns: numbers if they all are
         try:
             values = values.astype(float)
@@ -96,8 +99,11 @@ def _column_text(values: np.ndarray) -> np.ndarray:
     if values.dtype.kind in "iu":
         text = values.astype("S")
     else:
-        text = np.char.encode(values.astype(str), "ascii")
-        if any(np.char.count(text, c).any() for c in (b",", b'"', b"\n")):
+        try:
+            text = values.astype(str).astype("S")
+        except UnicodeEncodeError as err:
+            raise ValueError(f"CSV text: a string field is not ASCII ({err.object!r})") from None
+        if np.isin(text.view(np.uint8), np.frombuffer(b',"\n', np.uint8)).any():
             raise ValueError("CSV text: a string field holds a comma, quote or newline")
     return text.view(np.uint8).reshape(len(values), -1)
 

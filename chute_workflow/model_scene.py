@@ -43,8 +43,9 @@ def sigmoid(y, y0, width, f_bottom, f_top):
 
 def fit_sigmoid(y, f_large, height):
     """Least-squares sigmoid with physical bounds; a flat profile gives f_bottom = f_top."""
-    guess = (0.5 * height, 1.0, float(f_large[0]), float(f_large[-1]))
     bounds = ([0.0, 0.05, 0.0, 0.0], [height, height, 1.0, 1.0])
+    # the end values start the search inside the bounds: a model's f_L may sit a round-off below 0
+    guess = np.clip((0.5 * height, 1.0, float(f_large[0]), float(f_large[-1])), *bounds)
     (y0, width, f_bottom, f_top), _ = curve_fit(sigmoid, y, f_large, p0=guess, bounds=bounds)
     return {"y0": float(y0), "width": float(width), "f_bottom": float(f_bottom), "f_top": float(f_top)}
 

@@ -46,8 +46,8 @@ def g_coefficients(size_ratio: float, warn=None) -> tuple[float, float]:
 
 
 def g_of_f(f_large, a0: float, a1: float):
-    """g(f_L) = 1 - (a0 + a1) f + a0 f^2 + a1 f^3."""
-    return 1.0 - (a0 + a1) * f_large + a0 * f_large ** 2 + a1 * f_large ** 3
+    """g(f_L) = 1 - (a0 + a1) f + a0 f^2 + a1 f^3 (evaluated in Horner form)."""
+    return 1.0 + f_large * (f_large * (a0 + a1 * f_large) - (a0 + a1))
 
 
 def solids_fraction(X, g, phi_max: float, beta: float, phi_min: float):

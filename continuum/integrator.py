@@ -12,7 +12,8 @@ rescaling), rewritten for this problem:
     no per-sample Python work beyond a matrix product.
 
 Error control: RMS norm of the local error estimate scaled by atol + rtol |y| (as scipy).
-Newton: simplified (Jacobian frozen until Newton fails to converge), at most 7 iterations.
+Newton: simplified (Jacobian frozen until Newton fails to converge, or converges slowly: see
+NEWTON_SLOW), at most 7 iterations.
 Linear in the state: sums conserved by the right-hand side (the large-species volume)
 are conserved by every step, to round-off, because the Jacobian's columns telescope too.
 """
@@ -32,6 +33,13 @@ MAX_ORDER = 5
 # at loose rtol (1e-3) the 0.03 cap let inexact stages stall the step-size control.
 NEWTON_MAXITER = 7
 NEWTON_TOL_CAP = 0.003
+# scipy keeps a Jacobian until Newton fails. The banded one costs about five residual
+# evaluations (one batched call of the face fluxes), so after a step whose Newton needed this
+# many iterations on a stale Jacobian it is re-evaluated at the accepted state. Measured on the
+# reference case (benchmarks/continuum_speed.py): 4 saves most at 200 cells but costs half as
+# much again at 1600 cells, where Newton failures at the stress regularisation dominate; 5
+# saves a quarter of the residual evaluations at 200 cells and about breaks even at 1600.
+NEWTON_SLOW = 5
 MIN_FACTOR, MAX_FACTOR = 0.2, 10.0
 KAPPA = np.array([0.0, -0.1850, -1.0 / 9, -0.0823, -0.0415, 0.0])  # NDF coefficients (ode15s)
 GAMMA = np.concatenate([[0.0], np.cumsum(1.0 / np.arange(1, MAX_ORDER + 1))])
@@ -77,7 +85,7 @@ def _change_differences(d: np.ndarray, order: int, factor: float) -> None:
 
 
 def _rms(x) -> float:
-    return float(np.sqrt(np.mean(x * x)))
+    return math.sqrt(x.dot(x) / x.size)
 
 
 class BandedBDF:
@@ -120,7 +128,7 @@ class BandedBDF:
         for k in range(NEWTON_MAXITER):
             f = self.rhs(t_new, y)
             self.stats.rhs_evaluations += 1
-            if not np.all(np.isfinite(f)):
+            if not math.isfinite(f.sum()):  # a NaN or an infinity anywhere
                 break
             dy = self._solve(lu, c * f - psi - d)
             self.stats.newton_iterations += 1
@@ -205,7 +213,11 @@ class BandedBDF:
             equal_steps += 1
             t_old, t, y = t, t_new, y_new
             self.t, self.y = t, y  # last accepted state, kept for a report if a later step fails
-            jac_current = False
+            if iterations >= NEWTON_SLOW and not jac_current:
+                jac, lu = self.jacobian(t, y), None
+                st.jacobian_evaluations += 1
+            else:
+                jac_current = False
             diffs[order + 2] = d - diffs[order + 1]
             diffs[order + 1] = d
             for i in reversed(range(order + 1)):

@@ -75,6 +75,7 @@ class Constitutive:
     gammadot: np.ndarray
     tau: np.ndarray
     eta: np.ndarray
+    mixture_diameter: np.ndarray
 
 
 class ChuteModel:
@@ -136,14 +137,15 @@ class ChuteModel:
     def constitutive(self, w, f, pressure) -> Constitutive:
         """mu(I) rheology and dilatancy from w = dv/dm, f_L and P (broadcasting arrays)."""
         p = self.p
-        x = np.abs(w) * mixture_diameter(f, self.r) / np.sqrt(pressure / RHO_P)
+        d_mix = mixture_diameter(f, self.r)
+        x = np.abs(w) * d_mix / np.sqrt(pressure / RHO_P)
         phi = solids_fraction(x, g_of_f(f, p.a0, p.a1), p.phi_max, p.beta, self.numerics.phi_min)
         inertial = phi * x
         gammadot = phi * w
         friction_pressure = mu_of_I(inertial, p.mu_s, p.mu_m, p.I0) * pressure
         regularised = np.sqrt(gammadot ** 2 + self.numerics.eps ** 2)
-        return Constitutive(phi, inertial, gammadot, friction_pressure * gammadot / regularised,
-                            friction_pressure / regularised)
+        eta = friction_pressure / regularised
+        return Constitutive(phi, inertial, gammadot, eta * gammadot, eta, d_mix)
 
     def face_gradients(self, v):
         """dv/dm on faces 0..N-1 (base face: no slip through the mirrored ghost -v_0)."""
@@ -170,37 +172,38 @@ class ChuteModel:
 
     # ---- fluxes, right-hand side, Jacobian --------------------------------------------------
     def face_fluxes(self, v, f) -> np.ndarray:
-        """Flux terms Phi (nvar, N + 1) such that d(state)/dt = source + Phi[:, 1:] - Phi[:, :-1]."""
+        """Flux terms Phi (..., nvar, N + 1) such that d(state)/dt = source + Phi[..., 1:] -
+        Phi[..., :-1], for v and f of shape (..., N): a stack of states is one call."""
         n, dm = self.grid.cells, self.grid.dm
-        f_lower = np.concatenate([f[:1], f[:-1]])
-        local = self.constitutive(self.face_gradients(v), 0.5 * (f + f_lower), self.p_faces)
-        out = np.zeros((self.nvar, n + 1))
+        f_lower = np.concatenate([f[..., :1], f[..., :-1]], axis=-1)
+        f_face = 0.5 * (f + f_lower)
+        local = self.constitutive(self.face_gradients(v), f_face, self.p_faces)
+        out = np.zeros(np.broadcast_shapes(v.shape, f.shape)[:-1] + (self.nvar, n + 1))
         row = 0
         if self.solve_momentum:
-            out[row, :n] = local.tau / (RHO_P * dm)
+            out[..., row, :n] = local.tau / (RHO_P * dm)
             row += 1
         if self.solve_segregation:
             p = self.p
-            f_face = 0.5 * (f + f_lower)
             u = mobility(local.phi, local.eta, self.r, self.theta, p)
             below, above = self.face_values(f) if self.reach == 2 else (f_lower, f)
             carried = (np.maximum(u, 0.0) * below * (1.0 - above) + np.minimum(u, 0.0) * above * (1.0 - below))
             diffusive = local.phi ** 2 * diffusivity(local.gammadot, f_face, self.r, p.b) * (f - f_lower) / dm
-            face = FaceState(f_face, local.phi, self.p_faces, mixture_diameter(f_face, self.r))
+            face = FaceState(f_face, local.phi, self.p_faces, local.mixture_diameter)
             flux = local.phi * carried * self.form.factor(face, self.r, self.theta, p) - diffusive
-            out[row, 1:n] = -flux[1:] / dm  # faces 0 and N carry no species flux
+            out[..., row, 1:n] = -flux[..., 1:] / dm  # faces 0 and N carry no species flux
         return out
 
     @staticmethod
     def face_values(f):
         """(f from the cell below, f from the cell above) at faces 0..N-1 (face 0 repeats cell 0):
         the van Leer limited linear reconstruction, flat in the bottom and top cells."""
-        d = np.diff(f)
-        a, b = d[:-1], d[1:]
+        d = np.diff(f, axis=-1)
+        a, b = d[..., :-1], d[..., 1:]
         slope = np.zeros_like(f)
-        slope[1:-1] = (a * np.abs(b) + np.abs(a) * b) / (np.abs(a) + np.abs(b) + 1e-300)
+        slope[..., 1:-1] = (a * np.abs(b) + np.abs(a) * b) / (np.abs(a) + np.abs(b) + 1e-300)
         top, bottom = f + 0.5 * slope, f - 0.5 * slope
-        return np.concatenate([top[:1], top[:-1]]), bottom
+        return np.concatenate([top[..., :1], top[..., :-1]], axis=-1), bottom
 
     def rhs_fields(self, v, f) -> np.ndarray:
         phi_flux = self.face_fluxes(v, f)
@@ -211,29 +214,37 @@ class ChuteModel:
 
     def jacobian(self, t: float, state: np.ndarray) -> np.ndarray:
         """Banded Jacobian in LAPACK gbtrf storage: shape (3 bw + 1, size), A[i, j] at
-        [2 bw + i - j, j]. In one-way mode the prescribed velocity is held fixed."""
-        n, bw, reach = self.grid.cells, self.bandwidth, self.reach
+        [2 bw + i - j, j]. In one-way mode the prescribed velocity is held fixed.
+
+        Face k depends on the cells k - reach .. k + reach - 1, so bumping every
+        (2 reach)-th cell of one variable moves each face flux through one cell only: the
+        nvar x 2 reach bumped states (and the unbumped one) go through face_fluxes as one stack."""
+        n, nvar, reach = self.grid.cells, self.nvar, self.reach
+        colours = 2 * reach
         v, f = self.fields(t, state)
-        base = self.face_fluxes(v, f)
         cells, faces = np.arange(n), np.arange(n + 1)
-        ab = np.zeros((3 * bw + 1, self.size))
+        x = np.stack([v if name == "v" else f for name in self.variables])   # (nvar, N)
+        step = FD_STEP * (1.0 + np.abs(x))
+        bumps = np.where(cells % colours == np.arange(colours)[:, None], 1.0, 0.0)  # (colours, N)
+        stacked = {name: np.repeat(x[a][None], nvar * colours + 1, axis=0) for a, name in enumerate(self.variables)}
         for a, name in enumerate(self.variables):
-            x = v if name == "v" else f
-            step = FD_STEP * (1.0 + np.abs(x))
-            for colour in range(2 * reach):
-                bumped = x + np.where(cells % (2 * reach) == colour, step, 0.0)
-                d_phi = (self.face_fluxes(bumped, f) if name == "v" else self.face_fluxes(v, bumped)) - base
-                # face k depends on cells k - reach .. k + reach - 1: exactly one of them is bumped
-                j = faces - reach + (colour - (faces - reach)) % (2 * reach)
-                ok = (j >= 0) & (j < n)
-                k, j = faces[ok], j[ok]
-                col = j * self.nvar + a
-                for b in range(self.nvar):
-                    deriv = d_phi[b, k] / step[j]
-                    # face k is the upper face of cell k - 1 (+) and the lower face of cell k (-)
-                    upper, lower = k >= 1, k <= n - 1
-                    self._add(ab, (k[upper] - 1) * self.nvar + b, col[upper], deriv[upper])
-                    self._add(ab, k[lower] * self.nvar + b, col[lower], -deriv[lower])
+            stacked[name][a * colours:(a + 1) * colours] += bumps * step[a]
+        fluxes = self.face_fluxes(stacked.get("v", v), stacked.get("f", f))   # (nvar colours + 1, nvar, N + 1)
+        d_phi = (fluxes[:-1] - fluxes[-1]).reshape(nvar, colours, nvar, n + 1)
+        # the bumped cell behind face k for each colour, and the face's two cells
+        bumped_cell = faces - reach + (np.arange(colours)[:, None] - (faces - reach)) % colours  # (colours, N + 1)
+        ok = (bumped_cell >= 0) & (bumped_cell < n)
+        colour_of, k = np.nonzero(ok)
+        j = bumped_cell[colour_of, k]
+        ab = np.zeros((3 * self.bandwidth + 1, self.size))
+        for a in range(nvar):
+            col = j * nvar + a
+            for b in range(nvar):
+                deriv = d_phi[a, colour_of, b, k] / step[a, j]
+                # face k is the upper face of cell k - 1 (+) and the lower face of cell k (-)
+                upper, lower = k >= 1, k <= n - 1
+                self._add(ab, (k[upper] - 1) * nvar + b, col[upper], deriv[upper])
+                self._add(ab, k[lower] * nvar + b, col[lower], -deriv[lower])
         return ab
 
     def _add(self, ab, rows, cols, values):

@@ -66,8 +66,8 @@ class SegregationForm:
         return "; ".join(f"{part.NAME}: {part.SOURCE}" for part in self.parts)
 
     def factor(self, face: FaceState, size_ratio: float, theta: float, params) -> np.ndarray:
-        result = np.ones_like(face.f_large)
-        for part in self.parts:
+        result = self.parts[0].factor(face, size_ratio, theta, params)
+        for part in self.parts[1:]:
             result = result * part.factor(face, size_ratio, theta, params)
         return result
 

@@ -56,3 +56,32 @@ def test_integrator_agrees_with_scipy_bdf(scene_factory):
     BandedBDF(model.rhs, model.jacobian, model.bandwidth, 1e-8, 1e-10, 1e-3).run(0.0, y0, 200.0, times, keep)
     scipy = solve_ivp(model.rhs, (0, 200), y0, method="BDF", t_eval=times, rtol=1e-8, atol=1e-10).y.T
     assert np.abs(ours - scipy).max() < 1e-5
+
+
+@pytest.mark.parametrize("mode", ["one-way", "monodisperse"])
+def test_banded_jacobian_of_one_solved_variable(scene_factory, mode):
+    """The batched Jacobian with one variable solved and the other held (the one-way model's
+    prescribed v, or a monodisperse layer's fixed f), against dense finite differences of the
+    residual with that variable held."""
+    from continuum.model import ChuteModel, Numerics
+    full, _ = _model(scene_factory, continuum={"cells": 12})
+    rng = np.random.default_rng(2)
+    v, f = np.linspace(0.2, 3.0, 12) + 0.1 * rng.random(12), rng.uniform(0.1, 0.9, 12)
+    if mode == "one-way":
+        model = ChuteModel(full.grid, full.p, full.r, full.theta, Numerics(cells=12), solve_momentum=False,
+                           prescribed_velocity=lambda t, y: v)
+        state, residual = f.copy(), lambda x: model.rhs_fields(v, x)
+    else:
+        model = ChuteModel(full.grid, full.p, full.r, full.theta, Numerics(cells=12), solve_segregation=False,
+                           fixed_f=f)
+        state, residual = v.copy(), lambda x: model.rhs_fields(x, f)
+    assert model.size == 12
+    reference = np.zeros((12, 12))
+    for j in range(12):
+        bumped = state.copy()
+        step = 1e-7 * (1 + abs(state[j]))
+        bumped[j] += step
+        reference[:, j] = (residual(bumped) - residual(state)) / step
+    dense = _dense(model, model.jacobian(0.0, state))
+    assert np.abs(reference).max() > 0
+    assert np.allclose(dense, reference, rtol=1e-4, atol=1e-6 * np.abs(reference).max())

@@ -55,3 +55,16 @@ def test_bad_frames_are_refused_and_nothing_is_left(tmp_path):
     with pytest.raises(ValueError, match="source"):
         write_timeseries({"source": "model", "t": [0.0]}, tmp_path / "ts.csv")
     assert list(tmp_path.iterdir()) == []
+
+
+def test_string_columns_one_value_broadcast_and_bad_text_refused():
+    from chute_core.csv_text import csv_chunks
+    rows = 45_000  # more than one chunk
+    numbers = np.arange(rows, dtype=float) / 7
+    written = b"".join(csv_chunks(["source", "x"], [np.broadcast_to(np.array("dem"), (rows,)), numbers]))
+    assert written == b"".join(csv_chunks(["source", "x"], [np.array(["dem"] * rows), numbers]))
+    assert written.splitlines()[1] == b"dem,0"
+    assert b"".join(csv_chunks(["s"], [np.array(["ab", "abc", "a"])])) == b"s\nab\nabc\na\n"
+    for bad, match in (("a,b", "comma"), ('a"b', "quote"), ("a\nb", "newline"), ("\u00e9", "not ASCII")):
+        with pytest.raises(ValueError, match=match):
+            b"".join(csv_chunks(["s"], [np.array(["ok", bad])]))

@@ -102,3 +102,13 @@ def test_flat_profile_fits_without_failure():
     y = np.arange(0.25, 12.0, 0.5)
     fitted = model_scene.fit_sigmoid(y, np.full_like(y, 0.5), 12.0)
     assert model_scene.sigmoid(y, **fitted) == pytest.approx(np.full_like(y, 0.5), abs=1e-6)
+
+
+def test_profile_ending_a_round_off_outside_zero_and_one_fits():
+    """A model profile whose end values sit a round-off below 0 or above 1 (the solver's f_L
+    is bounded to its tolerance, not exactly): the fit starts inside its bounds and recovers it."""
+    y = np.arange(0.25, 12.0, 0.5)
+    f = model_scene.sigmoid(y, 6.0, 0.8, 1.0, 0.0)
+    f[0], f[-1] = 1.0 + 1e-15, -1e-47
+    fitted = model_scene.fit_sigmoid(y, f, 12.0)
+    assert fitted["y0"] == pytest.approx(6.0, abs=0.01) and fitted["width"] == pytest.approx(0.8, abs=0.01)
