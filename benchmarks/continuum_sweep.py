@@ -4,8 +4,9 @@
 
 Grid (1000 scenes, 200 cells, t = 0..6000, outputs every 50, rtol 1e-4, default scheme and
 averaging): size ratio 1.5, 1.75, 2, 2.5, 3 x f_L^T 0.1, 0.3, 0.5, 0.7, 0.9 x angle 21, 23,
-25, 27, 29 deg x arrangement lnb, mixed x layer height 12, 24 d x drag c 1.01 (calibrated on
-DEM), 3 (placeholder). Runs continuum.sweep.run_sweep into results/benchmarks/sweep_1000/
+25, 27, 29 deg x arrangement lnb, mixed x layer height 12, 24 d x drag c at the calibrated
+set's value (continuum/closure_sets/calibrated.yaml) and at 3 (the Stokes placeholder); the
+other closures are the calibrated set's. Runs continuum.sweep.run_sweep into results/benchmarks/sweep_1000/
 (summary.csv, maps/, sweep.json) and prints: the wall time of the whole sweep, the sum of
 the scenes' own wall times, their ratio (the parallel speed-up), and, beforehand, the cost of
 one scene alone in this process (the reference case at the sweep's settings, best of three).
@@ -29,6 +30,7 @@ from pathlib import Path
 import pandas as pd
 
 from continuum import solve
+from continuum.parameters import closure_set
 from continuum.sweep import run_sweep
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -37,7 +39,7 @@ BASE = dict(size_ratio=1.5, f_large=0.5, angle_deg=25.0, layer_height=24.0, init
             output_every=50.0, continuum={"cells": 200, "rtol": 1e-4})
 AXES = {"size_ratio": [1.5, 1.75, 2.0, 2.5, 3.0], "f_large": [0.1, 0.3, 0.5, 0.7, 0.9],
         "angle_deg": [21.0, 23.0, 25.0, 27.0, 29.0], "initial": ["lnb", "mixed"], "layer_height": [12.0, 24.0],
-        "params.c": [1.01, 3.0]}
+        "params.c": [round(closure_set("calibrated").values["c"], 3), 3.0]}
 
 
 def main():
@@ -64,7 +66,8 @@ def main():
                        scene_wall_s_sum=record["scene_wall_s_sum"], scene_wall_s_mean=record["scene_wall_s_mean"],
                        parallel_ratio=record["parallel_ratio"], worker_cpu_s=cpu, single_scene_wall_s=wall1,
                        single_scene_cpu_s=cpu1, date=str(date.today()), machine=platform.node(),
-                       load_average_1min=load, statuses=json.dumps(record["statuses"], sort_keys=True))]).to_csv(
+                       load_average_1min=load, statuses=json.dumps(record["statuses"], sort_keys=True),
+                       c_values=" ".join(f"{c:g}" for c in AXES["params.c"]))]).to_csv(
         OUT / "continuum_sweep.csv", index=False, float_format="%.4g")
 
 

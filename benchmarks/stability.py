@@ -6,7 +6,8 @@ For each case of benchmarks/stability_scenes.yaml (the reference case with chang
 solves the scene at N cells and at 2N cells and records: completed or the failure reason,
 status (steady / transient / at_rest / no_steady_state / stopped / failed), relative conservation error of the large
 solid volume, min and max f_L over all steps, NaN check of every output, steps, rejected
-steps, Jacobian evaluations, wall time (N), and the N-vs-2N differences
+steps, Jacobian evaluations, wall time (N), the date, machine and load average before the
+run, and the N-vs-2N differences
   diff_f     max over output times of the RMS over cells of |f_N - R f_2N|, R the
              conservative restriction (mean of each pair of 2N cells = one N cell in the
              mass coordinate, exact for the initial cell averages),
@@ -24,7 +25,9 @@ for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
 
 import argparse
 import copy
+import platform
 import sys
+from datetime import date
 from pathlib import Path
 
 import numpy as np
@@ -80,7 +83,10 @@ def run_case(name: str, what: str, scene: dict) -> dict:
                steps=rec["solver"]["steps"],
                rejected=rec["solver"]["rejected_steps"], jacobians=rec["solver"]["jacobian_evaluations"],
                conservation_error=rec["conservation"]["relative_error"],
-               f_min=rec["bounds"]["f_min"], f_max=rec["bounds"]["f_max"], finite=finite,
+               f_min=rec["bounds"]["f_min"], f_max=rec["bounds"]["f_max"],
+               # the excess over 1 in its own column: %.4g rounds f_max itself to 1
+               f_max_minus_1=None if rec["bounds"]["f_max"] is None else rec["bounds"]["f_max"] - 1.0,
+               finite=finite,
                warnings=len(messages))
     k = min(len(coarse.times), len(fine.times))
     f_2n = fine.profiles["f_L"][:k]
@@ -100,6 +106,7 @@ def main(argv=None):
     parser.add_argument("--only", nargs="*", help="run only these cases (their rows replace those in --out)")
     parser.add_argument("--out", type=Path, default=OUT, help=f"CSV to write (default {OUT.relative_to(ROOT)})")
     args = parser.parse_args(argv)
+    load = os.getloadavg()[0]  # before the run: a busy machine shows here
     rows = []
     for name, what, scene in load_cases(args.reduced):
         if args.only and name not in args.only:
@@ -110,7 +117,7 @@ def main(argv=None):
               f"cons {row['conservation_error']:.1e}  f in [{row['f_min']}, {row['f_max']}]  "
               f"dN/2N f {row['diff_f']:.1e} ycom {row['diff_ycom']:.1e} v {row['diff_vavg']:.1e}", flush=True)
     args.out.parent.mkdir(parents=True, exist_ok=True)
-    table = pd.DataFrame(rows)
+    table = pd.DataFrame(rows).assign(date=str(date.today()), machine=platform.node(), load_average_1min=load)
     if args.only and args.out.exists():  # replace only the rerun cases, keep the order of the suite
         old = pd.read_csv(args.out)
         table = pd.concat([old[~old["case"].isin(table["case"])], table])

@@ -436,7 +436,7 @@ def model_speed_markdown(path: pd.DataFrame, oneway: pd.DataFrame, sweep: pd.Dat
              f"{two_way['cpu_s']:.2f} s CPU, {two_way['steps']:.0f} steps; "
              f"{_when(now['load_average_1min'], now['date'])} | `python benchmarks/continuum_oneway.py` |",
              f"| what-if sweep: {s['scenes']:.0f} scenes (r 1.5..3, f_L^T 0.1..0.9, 21..29 deg, LNB and mixed, 12 and 24 d, "
-             f"c 1.01 and 3; 200 cells, t = 0..6000, outputs every 50, rtol 1e-4) on {s['cores']:.0f} cores, table and "
+             f"c {' and '.join(str(s['c_values']).split())}; 200 cells, t = 0..6000, outputs every 50, rtol 1e-4) on {s['cores']:.0f} cores, table and "
              f"maps | {s['wall_s']:.1f} s wall (goal 120 s: {_met(s['wall_s'] <= 120)}), table and maps included; "
              f"{s['worker_cpu_s']:.0f} s of worker CPU ({s['worker_cpu_s'] / s['scenes']:.2f} s a scene), parallel "
              f"ratio {s['parallel_ratio']:.2f}; {statuses}; {_when(s['load_average_1min'], s['date'])} | "
@@ -485,7 +485,7 @@ def stability_table_markdown(cases: pd.DataFrame) -> str:
     for _, c in cases.iterrows():
         status = c["status"] if c["status_2N"] == c["status"] else f"{c['status']} / **{c['status_2N']}**"
         bounds = ("(no species eq.)" if pd.isna(c["f_min"])
-                  else f"{c['f_min']:.0e} / {c['f_max'] - 1:+.0e}")
+                  else f"{c['f_min']:.0e} / {c['f_max_minus_1']:+.0e}")
         compared = c["status_2N"] in COMPLETED
         diffs = [f"{c[name]:.1e}" if compared else "n/a" for name in ("diff_f", "diff_ycom", "diff_vavg")]
         lines.append(f"| {c['case']} ({c['cells']:.0f}) | {c['what']} | {status} | {c['wall_s']:.2f} | {c['steps']:.0f} | "
@@ -507,9 +507,10 @@ def stability_summary_markdown(cases: pd.DataFrame) -> str:
     lines = [_wrap(f"* **At N, {every}**: " + ", ".join(f"{n} `{s}`" for s, n in statuses.items()) + "; "
                    + ("no NaN anywhere." if cases["finite"].map(_true).all() else "NaN in some case."), "  "),
              _wrap(f"* **Conservation and bounds.** The conservation error is at most "
-                   f"{cases['conservation_error'].max():.0e}. f_L never falls below {cases['f_min'].min():.1e} (the "
-                   "CSV rounds its top to 1): the flux keeps the bounds exactly, a BDF step only to its atol; the "
-                   f"lowest are {_and([f'{c}' for c in lowest['case']])}.", "  "),
+                   f"{cases['conservation_error'].max():.0e}. f_L never falls below {cases['f_min'].min():.1e} nor "
+                   f"rises above 1 + {cases['f_max_minus_1'].max():.1e}: the flux keeps the bounds exactly, a BDF "
+                   f"step only to its atol; the lowest are {_and([f'{c}' for c in lowest['case']])}; "
+                   f"{_when(cases['load_average_1min'].iloc[0], cases['date'].iloc[0])}.", "  "),
              _wrap(f"* **Cost.** The flowing cases take {_range(typical['steps'], '.0f')} steps and "
                    f"{_range(typical['wall_s'], '.1f')} s; over 1 s: " + ", ".join(
                        f"{row['case']} ({row['steps']:.0f} steps, {row['wall_s']:.1f} s)" for _, row in slow.iterrows())
@@ -523,6 +524,23 @@ def stability_summary_markdown(cases: pd.DataFrame) -> str:
                        f"{row['t_reached_2N']:.3g}" + (f" ({row['message_2N']})" if isinstance(row["message_2N"], str) else "")
                        for _, row in unfinished.iterrows()) + ".", "  ")]
     return "\n".join(lines)
+
+
+def stability_row_markdown(cases: pd.DataFrame) -> str:
+    """The README's row for the stability suite, from its table."""
+    statuses = cases["status"].value_counts()
+    flowing = int(statuses.get("steady", 0) + statuses.get("transient", 0))
+    others = ", ".join(f"{row['case']} `{row['status']}`" for _, row in cases.iterrows()
+                       if row["status"] not in ("steady", "transient"))
+    done = int(cases["status"].isin(COMPLETED).sum())
+    return "\n".join([
+        "| what | figure | command |", "|---|---|---|",
+        "| model stability suite (r = 3, f_L^T 0.01 and 0.99, 15..40 deg, 5 d and 100 d layers, b / 100, steps, "
+        f"t = 1e5, 2000 cells) | {done} of {len(cases)} complete at N cells ({flowing} steady or transient; {others}), "
+        f"conservation error at most {cases['conservation_error'].max():.0e}, f_L never below "
+        f"{cases['f_min'].min():.0e}, " + ("no NaN" if cases["finite"].map(_true).all() else "NaN in some case")
+        + f" (the summary in `continuum/README.md`); {_when(cases['load_average_1min'].iloc[0], cases['date'].iloc[0])} "
+        "| `python benchmarks/stability.py`; table in `continuum/README.md` |"])
 
 
 def _yaml(path: Path) -> dict:
@@ -544,6 +562,7 @@ BLOCKS = {
                                                 _yaml(FIRST_CAMPAIGN / "calibration.yaml"), _yaml(CALIBRATION)),
         "model-speed": lambda: model_speed_markdown(*(pd.read_csv(BENCHMARKS / f"continuum_{name}.csv") for name in
                                                       ("speed_baseline", "oneway", "sweep", "error_vs_runtime"))),
+        "stability-row": lambda: stability_row_markdown(pd.read_csv(BENCHMARKS / "stability.csv")),
     },
     "continuum/README.md": {
         "model-speed": lambda: BLOCKS["README.md"]["model-speed"](),

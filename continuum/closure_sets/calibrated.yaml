@@ -5,8 +5,8 @@ calibration: results/validation/calibration.yaml
 params:
   a: 0.0833374
   b: 0.039646
-  c: 11.196073053626638
-  k: 19.99999752306862
+  c: 11.196085650228238
+  k: 19.999987793293023
 closures: paper
 form: asymmetric
 training:
@@ -23,45 +23,45 @@ frozen_from_measurement:
 - b
 objective: sum over training scenes and species of the mean squared ycom change error
   / h^2
-ycom_change_rms_error: 0.04255365941468078
+ycom_change_rms_error: 0.0425536578964281
 evaluations: 13
 converged: true
 uncertainty:
   c:
-    std_curvature: 0.9216063962560969
-    std_jackknife: 1.3796210791108106
+    std_curvature: 0.9216175859955946
+    std_jackknife: 1.3796268931248827
   k:
-    std_curvature: 1.865122154065886
-    std_jackknife: 0.019154470675629583
+    std_curvature: 1.8651439833520473
+    std_jackknife: 0.019158130037940844
   leave_one_out:
     r1.5-lnb-f0.50-reduced:
-      c: 11.536575819236587
-      k: 19.999999995742854
+      c: 11.536570142417734
+      k: 19.99999999570399
     steady-r2-mixed-f0.50-h14:
-      c: 11.223454928679491
-      k: 19.999999293922034
+      c: 11.223422793168623
+      k: 19.999996534184795
     steady-r3-mixed-f0.50-h16:
-      c: 10.994243678598451
-      k: 19.999998404138918
+      c: 10.994227415666282
+      k: 19.999992134740474
     steady-r2.25-lnb-f0.25-h14:
-      c: 9.988095393896865
-      k: 19.997884043341738
+      c: 9.988079328255663
+      k: 19.997873355272617
     steady-r2.75-lnb-f0.75-h16:
-      c: 12.07245021211223
-      k: 19.975615097689133
+      c: 12.072441935083942
+      k: 19.97560621744308
 selection:
   rule: fewest constants among the forms whose leave-one-out cross-validation score
     (RMS of the left-out scene's ycom change error / h) is within one standard error
     of the lowest, then the lowest score; held-back scenes never enter
   cv_score:
-    paper: 0.0768810451083157
-    asymmetric: 0.045721053430818545
-    size_ratio: 0.09251248879282133
-    packing_drag: 0.08253176117925266
-    surface_bounded: 0.07313917556067712
-    percolation: 0.06640300197914625
-    asymmetric+size_ratio: 0.052209448091506856
-    asymmetric+percolation: 0.04713605127632148
+    paper: 0.07687962394008119
+    asymmetric: 0.04572107547207014
+    size_ratio: 0.09251267922103754
+    packing_drag: 0.08253376173501639
+    surface_bounded: 0.07317540338991022
+    percolation: 0.06639631860748925
+    asymmetric+size_ratio: 0.052236637168514746
+    asymmetric+percolation: 0.047136247237029964
 provenance:
   training_dem:
     r1.5-lnb-f0.50-reduced:
@@ -139,5 +139,5 @@ provenance:
       std_error: 0.00121491
       n_points: 86
       angles_deg: 22 23 24 25 26 27 28
-  date: '2026-12-17T00:13:35Z'
-  commit: 4ed72a37caeac1c10b229c3cb6704efec77ace08-dirty
+  date: '2026-12-17T03:06:46Z'
+  commit: 5c7493eef5f30ced28b267ba37c8659578cfc56b-dirty

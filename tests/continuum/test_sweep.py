@@ -3,6 +3,7 @@ each that agrees with solving the scene alone; t_90 against an analytic case; ba
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -10,6 +11,7 @@ import pytest
 import yaml
 
 from continuum import solve
+from continuum.parameters import closure_set
 from continuum.sweep import GridError, check_grid, expand, load_grid, main, run_sweep, segregation_time
 
 GRID = {"name": "g", "base": dict(size_ratio=1.5, f_large=0.5, angle_deg=25.0, layer_height=8.0, initial="lnb",
@@ -75,3 +77,11 @@ def test_a_grid_file_is_read_strictly_and_its_points_name_the_file(tmp_path):
     path.write_text(yaml.safe_dump(GRID))
     grid, points = check_grid(path)
     assert grid["name"] == "g" and len(points) == 4
+
+
+def test_the_example_sweep_varies_c_around_the_calibrated_set():
+    """The example grid's c axis names the packaged calibrated value (to its 3 digits): when a
+    campaign moves c, this fails until the example follows."""
+    grid = yaml.safe_load((Path(__file__).resolve().parents[2] / "workflow" / "sweeps" / "example.yaml").read_text())
+    calibrated = closure_set("calibrated").values["c"]
+    assert float(f"{calibrated:.3g}") in grid["axes"]["params.c"]
