@@ -510,7 +510,7 @@ def stability_summary_markdown(cases: pd.DataFrame) -> str:
                    f"{cases['conservation_error'].max():.0e}. f_L never falls below {cases['f_min'].min():.1e} nor "
                    f"rises above 1 + {cases['f_max_minus_1'].max():.1e}: the flux keeps the bounds exactly, a BDF "
                    f"step only to its atol; the lowest are {_and([f'{c}' for c in lowest['case']])}; "
-                   f"{_when(cases['load_average_1min'].iloc[0], cases['date'].iloc[0])}.", "  "),
+                   f"{_suite_when(cases)}.", "  "),
              _wrap(f"* **Cost.** The flowing cases take {_range(typical['steps'], '.0f')} steps and "
                    f"{_range(typical['wall_s'], '.1f')} s; over 1 s: " + ", ".join(
                        f"{row['case']} ({row['steps']:.0f} steps, {row['wall_s']:.1f} s)" for _, row in slow.iterrows())
@@ -526,6 +526,12 @@ def stability_summary_markdown(cases: pd.DataFrame) -> str:
     return "\n".join(lines)
 
 
+def _suite_when(cases: pd.DataFrame) -> str:
+    """When the stability suite ran: its latest date and the highest load before any of its runs
+    (a --only rerun replaces some rows, so the rows may come from different runs)."""
+    return _when(float(cases["load_average_1min"].max()), str(cases["date"].max()))
+
+
 def stability_row_markdown(cases: pd.DataFrame) -> str:
     """The README's row for the stability suite, from its table."""
     statuses = cases["status"].value_counts()
@@ -536,10 +542,11 @@ def stability_row_markdown(cases: pd.DataFrame) -> str:
     return "\n".join([
         "| what | figure | command |", "|---|---|---|",
         "| model stability suite (r = 3, f_L^T 0.01 and 0.99, 15..40 deg, 5 d and 100 d layers, b / 100, steps, "
-        f"t = 1e5, 2000 cells) | {done} of {len(cases)} complete at N cells ({flowing} steady or transient; {others}), "
+        f"t = 1e5, 2000 cells) | {done} of {len(cases)} complete at N cells ({flowing} steady or transient"
+        + (f"; {others}" if others else "") + "), "
         f"conservation error at most {cases['conservation_error'].max():.0e}, f_L never below "
         f"{cases['f_min'].min():.0e}, " + ("no NaN" if cases["finite"].map(_true).all() else "NaN in some case")
-        + f" (the summary in `continuum/README.md`); {_when(cases['load_average_1min'].iloc[0], cases['date'].iloc[0])} "
+        + f" (the summary in `continuum/README.md`); {_suite_when(cases)} "
         "| `python benchmarks/stability.py`; table in `continuum/README.md` |"])
 
 

@@ -35,7 +35,9 @@ NEWTON_MAXITER = 7
 NEWTON_TOL_CAP = 0.003
 # scipy keeps a Jacobian until Newton fails. The banded one costs about five residual
 # evaluations (one batched call of the face fluxes), so after a step whose Newton needed this
-# many iterations on a stale Jacobian it is re-evaluated at the accepted state. Measured on the
+# many iterations on a Jacobian not evaluated within that step it is re-evaluated at the
+# accepted state (which still counts as not current: a Newton failure in the next step
+# evaluates it again at that step's predictor, as scipy does). Measured on the
 # reference case (benchmarks/continuum_speed.py): 4 saves most at 200 cells but costs half as
 # much again at 1600 cells, where Newton failures at the stress regularisation dominate; 5
 # saves a quarter of the residual evaluations at 200 cells and about breaks even at 1600.

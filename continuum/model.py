@@ -206,6 +206,7 @@ class ChuteModel:
         return np.concatenate([top[..., :1], top[..., :-1]], axis=-1), bottom
 
     def rhs_fields(self, v, f) -> np.ndarray:
+        """d(state)/dt of one state (v and f of shape (N,)), interleaved as the state is."""
         phi_flux = self.face_fluxes(v, f)
         return (self.source + phi_flux[:, 1:] - phi_flux[:, :-1]).T.reshape(-1)
 

@@ -388,3 +388,16 @@ def test_a_block_without_its_markers_is_an_error():
         tables.with_block("no markers here", "validation-summary", "body")
     start, end = markers("x")
     assert tables.with_block(f"a\n{start}\nold\n{end}\nb", "x", "new") == f"a\n{start}\nnew\n{end}\nb"
+
+
+def test_stability_row_names_the_odd_cases_and_the_latest_run():
+    """The README's stability row: the cases that do not flow are named (and nothing dangles when
+    every case flows); after a partial rerun it quotes the latest date and the highest load."""
+    cases = pd.DataFrame(dict(case=["a", "b"], status=["steady", "transient"], conservation_error=[1e-16, 3e-16],
+                              f_min=[-1e-12, 0.0], finite=[True, True], date=["2026-12-01", "2026-12-05"],
+                              load_average_1min=[0.2, 1.4]))
+    row = tables.stability_row_markdown(cases)
+    assert "2 of 2 complete at N cells (2 steady or transient)," in row
+    assert "2026-12-05, busy machine (load average 1.4 before the run)" in row
+    cases.loc[1, "status"] = "at_rest"
+    assert "(1 steady or transient; b `at_rest`)" in tables.stability_row_markdown(cases)
