@@ -32,7 +32,8 @@ CLOSURE_SET = ROOT / "continuum/closure_sets/calibrated.yaml"
 BOX_TABLE = ROOT / "results/box_study/validation/dem_box_size.csv"
 BENCHMARKS = ROOT / "results/benchmarks"
 FIRST_CAMPAIGN = VALIDATION / "first_campaign"
-COMPLETED = ("steady", "transient", "at_rest", "no_steady_state")  # the model statuses of a finished run
+FLOWING = ("steady", "transient")  # the model statuses of a layer that flows
+COMPLETED = (*FLOWING, "at_rest", "no_steady_state")  # the model statuses of a finished run
 IDLE_LOAD = 1.0  # a 1-minute load average below this on the 2 cores: "idle" beside a timing
 CORES = (1, 2, 16, 64)  # the core counts the cost of the largest box to steady state is given for
 
@@ -497,7 +498,7 @@ def stability_summary_markdown(cases: pd.DataFrame) -> str:
     """The stability suite in words: completion, conservation and bounds, cost, N against 2N,
     and the 2N runs that did not finish."""
     statuses = cases["status"].value_counts()
-    flowing = cases[cases["status"].isin(("steady", "transient"))]
+    flowing = cases[cases["status"].isin(FLOWING)]
     slow = cases[cases["wall_s"] > 1.0].sort_values("wall_s")
     typical = flowing[flowing["wall_s"] <= 1.0]
     lowest = cases.nsmallest(2, "f_min")
@@ -534,10 +535,9 @@ def _suite_when(cases: pd.DataFrame) -> str:
 
 def stability_row_markdown(cases: pd.DataFrame) -> str:
     """The README's row for the stability suite, from its table."""
-    statuses = cases["status"].value_counts()
-    flowing = int(statuses.get("steady", 0) + statuses.get("transient", 0))
+    flowing = int(cases["status"].isin(FLOWING).sum())
     others = ", ".join(f"{row['case']} `{row['status']}`" for _, row in cases.iterrows()
-                       if row["status"] not in ("steady", "transient"))
+                       if row["status"] not in FLOWING)
     done = int(cases["status"].isin(COMPLETED).sum())
     return "\n".join([
         "| what | figure | command |", "|---|---|---|",

@@ -27,19 +27,25 @@ def _dense(model, ab):
     return full
 
 
+def _finite_differences(residual, state):
+    """Dense Jacobian of residual(state), one forward difference per column."""
+    base = residual(state)
+    reference = np.zeros((base.size, state.size))
+    for j in range(state.size):
+        bumped = state.copy()
+        step = 1e-7 * (1 + abs(state[j]))
+        bumped[j] += step
+        reference[:, j] = (residual(bumped) - base) / step
+    return reference
+
+
 @pytest.mark.parametrize("scheme, bandwidth", [("upwind", 3), ("muscl", 5)])
 def test_banded_jacobian_matches_dense_finite_differences(scene_factory, scheme, bandwidth):
     model, y0 = _model(scene_factory, continuum={"cells": 12, "scheme": scheme})
     assert model.bandwidth == bandwidth
     rng = np.random.default_rng(1)
     state = model.join(v=np.linspace(0.2, 3.0, 12) + 0.1 * rng.random(12), f=rng.uniform(0.1, 0.9, 12))
-    reference = np.zeros((model.size, model.size))
-    base = model.rhs(0.0, state)
-    for j in range(model.size):
-        bumped = state.copy()
-        step = 1e-7 * (1 + abs(state[j]))
-        bumped[j] += step
-        reference[:, j] = (model.rhs(0.0, bumped) - base) / step
+    reference = _finite_differences(lambda x: model.rhs(0.0, x), state)
     assert np.allclose(_dense(model, model.jacobian(0.0, state)), reference, rtol=1e-4, atol=1e-6 * np.abs(reference).max())
     # columns of the species rows sum to zero: conservation survives the Newton solves
     species_rows = np.arange(1, model.size, 2)
@@ -76,12 +82,7 @@ def test_banded_jacobian_of_one_solved_variable(scene_factory, mode):
                            fixed_f=f)
         state, residual = v.copy(), lambda x: model.rhs_fields(x, f)
     assert model.size == 12
-    reference = np.zeros((12, 12))
-    for j in range(12):
-        bumped = state.copy()
-        step = 1e-7 * (1 + abs(state[j]))
-        bumped[j] += step
-        reference[:, j] = (residual(bumped) - residual(state)) / step
+    reference = _finite_differences(residual, state)
     dense = _dense(model, model.jacobian(0.0, state))
     assert np.abs(reference).max() > 0
     assert np.allclose(dense, reference, rtol=1e-4, atol=1e-6 * np.abs(reference).max())
