@@ -214,6 +214,9 @@ FIELDS: tuple[Field, ...] = (
        "species, which otherwise crystallises, 0 for two)", "dem", default=DERIVED, low=0.0, high=0.3),
     _f("dem", "diffusion_from", "number", "dump sphere heights from this time on for diffusion.csv "
        "(unset: no dump)", "dem", unit="(d/g)^1/2", low=0.0, rule="<= t_end - 2"),
+    _f("dem", "lateral_every", "number", "dump sphere positions this often for the lateral-structure "
+       "maps and index (lateral.csv, lateral_index.csv; unset: no dump)", "dem", unit="(d/g)^1/2", low=0.0,
+       low_open=True, rule="a multiple of 0.1, <= t_end"),
     _f("dem", "neighbor", "choice", "neighbour-list style; multi bins each species by its own cutoff",
        "dem", default="bin", choices=("bin", "multi")),
 )

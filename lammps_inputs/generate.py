@@ -9,7 +9,7 @@ Writes into the output folder:
                     scene fingerprint: a folder holding a run of another scene is cleared)
 
 Only what the scene needs is generated: one atom type for a single-species layer,
-no dump unless dem.snapshots_every or dem.diffusion_from is set, no binning fixes with
+no dump unless dem.snapshots_every, dem.diffusion_from or dem.lateral_every is set, no binning fixes with
 dem.diagnostics false.
 """
 from __future__ import annotations
@@ -33,7 +33,8 @@ TEMPLATES = Path(__file__).with_name("templates")
 SETUP_FILE = "dem_setup.json"
 INPUT_FILES = ("chute.data", "in.contact", "in.settle", "in.chute")
 RUN_OUTPUTS = ("*.restart", "log.*.lammps", "profiles.chunk", "timeseries.dat", "snapshot.*.dump",
-               "diffusion.dump", "profiles.csv", "timeseries.csv", "diffusion.csv", "run.json", "costs.json")
+               "diffusion.dump", "lateral.dump", "profiles.csv", "timeseries.csv", "diffusion.csv",
+               "lateral.csv", "lateral_index.csv", "run.json", "costs.json")
 NEIGHBOR_SKIN = 0.2
 
 
@@ -185,6 +186,14 @@ def diffusion_dump_text(settings: DemSettings, schedule: Schedule) -> str:
             f"dump_modify     diffusion append yes delay {_steps(settings.diffusion_from, schedule.dt)}")
 
 
+def lateral_dump_text(settings: DemSettings, schedule: Schedule) -> str:
+    """Positions of the flowing spheres every dem.lateral_every, appended by every invocation to
+    one file (x and y wrapped into the periodic box); the lateral binning keeps one copy of a
+    frame written twice, as for the diffusion dump."""
+    return (f"dump            lateral flow custom {_steps(settings.lateral_every, schedule.dt)} lateral.dump id type x y z\n"
+            "dump_modify     lateral append yes")
+
+
 def scene_fingerprint(scene: Scene) -> dict:
     """What fixes the DEM inputs and their run (JSON-normalised, so it compares with a read-back)."""
     return json.loads(json.dumps({
@@ -253,6 +262,8 @@ def generate(scene: Scene, out_dir: str | Path, say=_say_to_stderr) -> dict:
                            "snapshot.*.dump id type radius x y z vx vy vz")  # OVITO reads radius as Radius
     if settings.diffusion_from is not None:
         diagnostics.append(diffusion_dump_text(settings, schedule))
+    if settings.lateral_every is not None:
+        diagnostics.append(lateral_dump_text(settings, schedule))
     flow = _InputTemplate((TEMPLATES / "in.chute").read_text()).substitute(
         common, angle_deg=f"{scene.angle_deg:.10g}", diagnostics="\n".join(diagnostics),
         thermo_velocity="v_v_avg")
@@ -282,6 +293,8 @@ def generate(scene: Scene, out_dir: str | Path, say=_say_to_stderr) -> dict:
         "diffusion": None if settings.diffusion_from is None else {
             "from": settings.diffusion_from, "interval": DIFFUSION_INTERVAL,
             "every_steps": _steps(DIFFUSION_INTERVAL, schedule.dt)},
+        "lateral": None if settings.lateral_every is None else {
+            "every": settings.lateral_every, "every_steps": _steps(settings.lateral_every, schedule.dt)},
         "initial_lattice_top_y": float(packing.top_z - packing.base_reference_z),
         "n_atoms": int(len(packing.species)),
     }

@@ -51,6 +51,7 @@ class DemSettings:
     size_spread: float
     diffusion_from: float | None
     neighbor: str = "bin"
+    lateral_every: float | None = None
 
     def as_record(self) -> dict[str, Any]:
         return asdict(self)
@@ -164,6 +165,11 @@ def load_dem_settings(scene: Scene) -> DemSettings:
         raise _fail(scene, "diffusion_from", f"= {diffusion_from!r} is out of range (allowed: 0 <= diffusion_from "
                     f"<= t_end - {2.0 * DIFFUSION_LAGS[0]:g} = {latest_start:g}: time from which sphere heights "
                     "are dumped for the vertical diffusion; unset: no dump)")
+    lateral_every = raw.get("lateral_every")
+    if lateral_every is not None and (not _is_multiple(lateral_every, SAMPLE_INTERVAL) or lateral_every > scene.t_end):
+        raise _fail(scene, "lateral_every", f"= {lateral_every!r} is out of range (allowed: a multiple of the "
+                    f"sampling interval {SAMPLE_INTERVAL} up to t_end = {scene.t_end:g}: interval of the sphere "
+                    "positions dumped for the lateral-structure maps; unset: no dump)")
     return DemSettings(
         box=(float(box[0]), float(box[1])), seed=value("seed"), contact=value("contact"), kn=float(kn),
         kt_ratio=float(value("kt_ratio")), friction=float(value("friction")), restitution=float(restitution),
@@ -175,7 +181,7 @@ def load_dem_settings(scene: Scene) -> DemSettings:
         flow_check_time=float(value("flow_check_time", min(scene.t_end, 40.0))),
         thermo_every=float(value("thermo_every")), diagnostics=value("diagnostics"),
         size_spread=float(size_spread), diffusion_from=_optional_float(diffusion_from),
-        neighbor=value("neighbor"),
+        neighbor=value("neighbor"), lateral_every=_optional_float(lateral_every),
     )
 
 

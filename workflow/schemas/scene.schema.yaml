@@ -360,6 +360,11 @@ properties:
           (<= t_end - 2)'
         type: number
         minimum: 0.0
+      lateral_every:
+        description: 'dump sphere positions this often for the lateral-structure maps and index (lateral.csv,
+          lateral_index.csv; unset: no dump) [(d/g)^1/2] (a multiple of 0.1, <= t_end)'
+        type: number
+        exclusiveMinimum: 0.0
       neighbor:
         description: neighbour-list style; multi bins each species by its own cutoff
         enum:
