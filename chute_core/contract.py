@@ -6,6 +6,10 @@ timeseries.csv  one row per (source, t):     source, t, ycom_L, ycom_S, v_avg
 DEM-only additions, after the contract columns (readers select columns by name):
 profiles.csv    sigma_yy (vertical normal stress, positive in compression, like P)
 diffusion.csv   one row per (y, tau), where the scene sets dem.diffusion_from: y, tau, msd_y, count
+lateral.csv     one row per (t, plane, s, y), where the scene sets dem.lateral_every: f_L and phi
+                in cells of the plane across the flow (plane "span", s across it) or along it
+                ("flow", s = x); lateral_index.csv one row per t: index, index_span,
+                index_flow, bands (lammps_inputs/lateral.py)
 
 A column a source cannot provide is left empty (NaN), never invented. Numbers are
 written as %.8g by a vectorised formatter (``csv_text``), the text of printf's %.8g;
@@ -31,6 +35,8 @@ PROFILE_COLUMNS = ("source", "t", "y", "f_L", "v_x", "phi", "P", "tau", "I", "ga
 TIMESERIES_COLUMNS = ("source", "t", "ycom_L", "ycom_S", "v_avg")
 DEM_PROFILE_COLUMNS = PROFILE_COLUMNS + ("sigma_yy",)
 DIFFUSION_COLUMNS = ("y", "tau", "msd_y", "count")
+LATERAL_COLUMNS = ("t", "plane", "s", "y", "f_L", "phi")
+LATERAL_INDEX_COLUMNS = ("t", "index", "index_span", "index_flow", "bands")
 SOURCES = ("dem", "continuum")
 
 
@@ -82,6 +88,16 @@ def write_diffusion(frame, path: str | Path) -> None:
     if set(frame.keys()) != set(DIFFUSION_COLUMNS):
         raise ValueError(f"diffusion: columns {sorted(frame.keys())} are not {DIFFUSION_COLUMNS}")
     _write_csv(frame, path, DIFFUSION_COLUMNS, "diffusion")
+
+
+def write_lateral(frame, path: str | Path) -> None:
+    """lateral.csv (DEM only): f_L and phi maps in the planes across and along the flow."""
+    _write_csv(frame, path, LATERAL_COLUMNS, "lateral")
+
+
+def write_lateral_index(frame, path: str | Path) -> None:
+    """lateral_index.csv (DEM only): the lateral-structure index per dumped frame."""
+    _write_csv(frame, path, LATERAL_INDEX_COLUMNS, "lateral_index")
 
 
 def write_run_json(record: Mapping[str, Any], path: str | Path) -> None:

@@ -30,6 +30,9 @@ from continuum.segregation_forms import form_named
 # What a DEM run depends on: an archived run counts only while these are unchanged.
 DEM_KEYS = ("size_ratio", "f_large", "angle_deg", "layer_height", "initial", "t_end", "output_every", "dem")
 DEM_PARTS = ("profiles.csv", "timeseries.csv", "run.json")
+# A scene with dem.lateral_every also makes these (lammps_inputs/lateral.py), and its figures.
+LATERAL_PARTS = ("lateral.csv", "lateral_index.csv")
+LATERAL_FIGURES = ["lateral_maps", "lateral_index"]
 FIGURES = ["f_L_profiles", "v_x_profiles", "ycom", "v_avg", "I_tau_profiles"]
 # One species: no f_L to draw and no second centre of mass, so no such figures.
 SPECIES_FIGURES = ("f_L_profiles", "ycom")
@@ -104,6 +107,7 @@ def load_scene_table(patterns, repo: Path, what: str = "scenes") -> dict[str, di
             "size_ratio": scene.size_ratio,
             "dem": scene.dem is not None,
             "diffusion": (scene.dem or {}).get("diffusion_from") is not None,
+            "lateral": (scene.dem or {}).get("lateral_every") is not None,
             "continuum": scene.continuum is not None,
             "monodisperse": scene.monodisperse,
             "closures": scene.closures,  # the scene's own closure set; None: the default
@@ -152,6 +156,8 @@ def is_archived(folder: Path, entry: dict, say: Callable[[str], None]) -> bool:
         complete = json.loads((folder / "run.json").read_text()).get("status") == "complete"
     except (OSError, ValueError):
         return False
+    if entry.get("lateral") and not all((folder / part).is_file() for part in LATERAL_PARTS):
+        return False  # archived before its lateral tables: archived again
     if not same:
         say(f"chute-seg: archived DEM of {folder.name!r} is of an older scene definition; DEM will rerun")
     return same and complete
@@ -193,6 +199,8 @@ class Plan:
         self.dem_scenes = [name for name, s in scenes.items() if s["dem"]]
         # DEM scenes that also make diffusion.csv (dem.diffusion_from)
         self.diffusion_scenes = [name for name in self.dem_scenes if scenes[name]["diffusion"]]
+        # DEM scenes that also make the lateral-structure tables (dem.lateral_every)
+        self.lateral_scenes = [name for name in self.dem_scenes if scenes[name]["lateral"]]
         self.continuum_scenes = [name for name, s in scenes.items() if s["continuum"]]
         # One-way coupling (velocity from DEM) only where there is DEM and a segregation equation.
         self.one_way_scenes = [name for name in self.continuum_scenes
@@ -256,7 +264,8 @@ class Plan:
 
     def dem_file(self, scene: str, part: str) -> str:
         """A DEM output of a scene (part: profiles.csv, timeseries.csv, run.json, diffusion.csv
-        where the scene has dem.diffusion_from, or benchmark): from the archive where the
+        where the scene has dem.diffusion_from, the LATERAL_PARTS where it has dem.lateral_every,
+        or benchmark): from the archive where the
         scene's run is archived, else from this run's results."""
         if scene in self.archived:
             return f"{self.archive}/{scene}/" + ("dem_run.tsv" if part == "benchmark" else part)
@@ -265,8 +274,11 @@ class Plan:
         return f"{self.results}/{scene}/dem/{part}"
 
     def figures_of(self, scene: str) -> list[str]:
-        """The figures a scene gets: all of FIGURES for a mixture, none of species for one species."""
-        return SINGLE_SPECIES_FIGURES if self.scenes[scene]["monodisperse"] else list(FIGURES)
+        """The figures a scene gets: all of FIGURES for a mixture, none of species for one species,
+        and the lateral maps and index where its DEM dumped sphere positions."""
+        if self.scenes[scene]["monodisperse"]:
+            return SINGLE_SPECIES_FIGURES
+        return list(FIGURES) + (LATERAL_FIGURES if scene in self.lateral_scenes else [])
 
     def sources_of(self, scene: str) -> list[str]:
         """The model outputs a scene has: some of dem, continuum, continuum_oneway."""

@@ -1,4 +1,4 @@
-"""Command line: python -m lammps_inputs generate|run|bin (see lammps_inputs/README.md)."""
+"""Command line: python -m lammps_inputs generate|run|bin|lateral (see lammps_inputs/README.md)."""
 from __future__ import annotations
 
 import argparse
@@ -9,6 +9,7 @@ from chute_core.scene import SceneError, load_scene
 
 from .binning import BinningError, write_contract
 from .generate import generate
+from .lateral import LateralError, write_lateral_tables
 from .packing import OverlapError
 from .runner import DemRunError, run_scene
 
@@ -31,6 +32,8 @@ def main(argv: list[str] | None = None) -> int:
     run.add_argument("--raw-only", action="store_true", help="leave the raw LAMMPS outputs, no contract CSVs")
     binning = commands.add_parser("bin", help="raw LAMMPS outputs in DIR -> profiles.csv, timeseries.csv")
     binning.add_argument("dir")
+    lateral = commands.add_parser("lateral", help="lateral.dump in DIR -> lateral.csv, lateral_index.csv")
+    lateral.add_argument("dir")
     args = parser.parse_args(argv)
     for signum in (signal.SIGTERM, signal.SIGHUP):  # run.json then says "interrupted", with the costs
         signal.signal(signum, _stop)
@@ -41,9 +44,11 @@ def main(argv: list[str] | None = None) -> int:
             if args.threads < 1 or args.mpi < 1:
                 parser.error("--threads and --mpi must be >= 1")
             run_scene(args.scene, args.out, threads=args.threads, mpi=args.mpi, raw_only=args.raw_only)
+        elif args.command == "lateral":
+            write_lateral_tables(args.dir)
         else:
             write_contract(args.dir)
-    except (SceneError, OverlapError, DemRunError, BinningError) as err:
+    except (SceneError, OverlapError, DemRunError, BinningError, LateralError) as err:
         print(f"error: {err}", file=sys.stderr)
         return 1
     return 0

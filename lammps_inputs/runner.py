@@ -27,6 +27,7 @@ from chute_core.steady import steady_state
 
 from .binning import bin_outputs, slip, write_contract
 from .generate import INPUT_FILES, SETUP_FILE, generate, scene_fingerprint
+from .lateral import write_lateral_tables
 from .lammps_env import lmp_binary, mpi_launch, subprocess_env
 from .settings import DemSettings, load_dem_settings
 
@@ -342,7 +343,7 @@ def run_scene(scene_source, out_dir: str | Path, threads: int = 1, mpi: int = 1,
     record = provenance(scene, setup, settings, out, launch)
     record["restarts_used"] = ledger.get("restarts_used", 0)
     record["pid"] = os.getpid()
-    for stale in ("profiles.csv", "timeseries.csv", "diffusion.csv"):
+    for stale in ("profiles.csv", "timeseries.csv", "diffusion.csv", "lateral.csv", "lateral_index.csv"):
         (out / stale).unlink(missing_ok=True)
 
     def costs() -> dict:
@@ -374,6 +375,8 @@ def run_scene(scene_source, out_dir: str | Path, threads: int = 1, mpi: int = 1,
             record["steady_state"] = steady_state(series["t"], series["ycom_L"], series["ycom_S"], height)
             if not raw_only:
                 write_contract(out, profiles, series)
+        if settings.lateral_every is not None and not raw_only:
+            write_lateral_tables(out)
     except BaseException as err:  # SIGTERM and Ctrl-C too: never left looking complete
         status = "interrupted" if isinstance(err, (KeyboardInterrupt, SystemExit)) else "failed"
         write_record({**record, "status": status, "error": str(err) or type(err).__name__, **costs()}, out)

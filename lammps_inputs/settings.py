@@ -170,6 +170,9 @@ def load_dem_settings(scene: Scene) -> DemSettings:
         raise _fail(scene, "lateral_every", f"= {lateral_every!r} is out of range (allowed: a multiple of the "
                     f"sampling interval {SAMPLE_INTERVAL} up to t_end = {scene.t_end:g}: interval of the sphere "
                     "positions dumped for the lateral-structure maps; unset: no dump)")
+    if lateral_every is not None and len(species_diameters(scene)) < 2:
+        raise _fail(scene, "lateral_every", "is set for a layer of one species (allowed: a mixture of two; "
+                    "the lateral maps and index are of f_L)")
     return DemSettings(
         box=(float(box[0]), float(box[1])), seed=value("seed"), contact=value("contact"), kn=float(kn),
         kt_ratio=float(value("kt_ratio")), friction=float(value("friction")), restitution=float(restitution),

@@ -21,8 +21,9 @@ def quiet(_text: str) -> None:
 
 
 def lnb_scene() -> dict:
-    """The tiny r = 2 LNB chute with the vertical-diffusion dump from t = 12 (frames 12..40)."""
-    return tiny_scene(dem={"diffusion_from": 12})
+    """The tiny r = 2 LNB chute with the vertical-diffusion dump from t = 12 (frames 12..40)
+    and the lateral dump every 2 time units."""
+    return tiny_scene(dem={"diffusion_from": 12, "lateral_every": 2})
 
 
 @pytest.fixture(scope="session")

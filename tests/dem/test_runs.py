@@ -178,7 +178,8 @@ def test_interrupted_run_resumes_to_the_same_binned_files(lnb_run, tmp_path):
     assert record["wall_s"] > first["wall_s"] > 0  # the first attempt's cost is not lost
     assert not (out / "profiles.csv").exists()
     subprocess.run([sys.executable, "-m", "lammps_inputs", "bin", str(out)], check=True)
-    for name in ("profiles.csv", "timeseries.csv", "diffusion.csv"):
+    subprocess.run([sys.executable, "-m", "lammps_inputs", "lateral", str(out)], check=True)
+    for name in ("profiles.csv", "timeseries.csv", "diffusion.csv", "lateral.csv", "lateral_index.csv"):
         assert (out / name).read_text() == (reference / name).read_text()
     # the resumed dump holds frames twice (the killed invocation's, each restart's first): one kept
     dump = out / "diffusion.dump"

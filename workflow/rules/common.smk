@@ -7,7 +7,7 @@ from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
 from chute_workflow.check import check_config, check_config_files
-from chute_workflow.planning import DEM_PARTS, FIGURES, SINGLE_SPECIES_FIGURES, Plan, PlanError, alternatives
+from chute_workflow.planning import DEM_PARTS, FIGURES, LATERAL_FIGURES, LATERAL_PARTS, SINGLE_SPECIES_FIGURES, Plan, PlanError, alternatives
 
 REPO = Path(workflow.basedir)
 CONFIG_SCHEMA = REPO / "workflow/schemas/config.schema.yaml"
@@ -30,6 +30,7 @@ ARCHIVE = PLAN.archive
 ARCHIVED = PLAN.archived
 DEM_SCENES = PLAN.dem_scenes
 DIFFUSION_SCENES = PLAN.diffusion_scenes
+LATERAL_SCENES = PLAN.lateral_scenes
 CONTINUUM_SCENES = PLAN.continuum_scenes
 ONE_WAY_SCENES = PLAN.one_way_scenes
 RHEOLOGY_SCENES = PLAN.rheology_scenes

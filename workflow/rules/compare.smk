@@ -40,3 +40,22 @@ use rule figures as figures_single_species with:
         **figure_outputs(SINGLE_SPECIES_FIGURES),
     wildcard_constraints:
         scene=alternatives(SINGLE_SPECIES_SCENES),
+
+
+# Lateral structure (dem.lateral_every): maps of f_L across and along the flow at early times,
+# and the lateral-structure index against time.
+rule lateral_figures:
+    input:
+        maps=lambda wildcards: dem_file(wildcards.scene, "lateral.csv"),
+        index=lambda wildcards: dem_file(wildcards.scene, "lateral_index.csv"),
+        run=lambda wildcards: dem_file(wildcards.scene, "run.json"),
+    output:
+        **figure_outputs(LATERAL_FIGURES),
+    wildcard_constraints:
+        scene=alternatives(LATERAL_SCENES),
+    log:
+        f"{RESULTS}/{{scene}}/logs/lateral_figures.log",
+    conda:
+        "../../envs/continuum.yaml"
+    script:
+        "../scripts/lateral_figures.py"

@@ -97,6 +97,27 @@ use rule dem_bin as dem_bin_diffusion with:
         scene=_alternatives(DIFFUSION_SCENES),
 
 
+rule dem_lateral:
+    """The lateral-structure maps and index of a scene with dem.lateral_every (lammps_inputs/lateral.py)."""
+    input:
+        run=rules.dem_run.output[0],
+    output:
+        maps=f"{RESULTS}/{{scene}}/dem/lateral.csv",
+        index=f"{RESULTS}/{{scene}}/dem/lateral_index.csv",
+    params:
+        out=lambda wildcards: f"{scene_dir(wildcards)}/dem",
+    wildcard_constraints:
+        scene=_alternatives(LATERAL_SCENES),
+    log:
+        f"{RESULTS}/{{scene}}/logs/dem_lateral.log",
+    benchmark:
+        f"{RESULTS}/{{scene}}/benchmarks/dem_lateral.tsv"
+    conda:
+        "../../envs/dem.yaml"
+    shell:
+        "python -m lammps_inputs lateral {params.out} > {log} 2>&1"
+
+
 rule archive_dem:
     """Copy a finished DEM run (contract files, run record, benchmark, generated inputs) into the
     committed archive (config `dem_archive`); the pipeline then reads it and never reruns it."""
@@ -134,7 +155,27 @@ use rule archive_dem as archive_dem_diffusion with:
         scene=_alternatives(set(TO_ARCHIVE) & set(DIFFUSION_SCENES)),
 
 
+# The lateral tables of a run; an archived run of a scene with dem.lateral_every counts as
+# archived only with them (chute_workflow.planning.is_archived).
+rule archive_dem_lateral:
+    input:
+        maps=rules.dem_lateral.output.maps,
+        index=rules.dem_lateral.output.index,
+    output:
+        maps=f"{ARCHIVE}/{{scene}}/lateral.csv",
+        index=f"{ARCHIVE}/{{scene}}/lateral_index.csv",
+    wildcard_constraints:
+        scene=_alternatives(set(TO_ARCHIVE) & set(LATERAL_SCENES)),
+    log:
+        f"{RESULTS}/{{scene}}/logs/archive_dem_lateral.log",
+    conda:
+        "../../envs/continuum.yaml"
+    shell:
+        "(cp {input.maps} {output.maps} && cp {input.index} {output.index}) 2> {log}"
+
+
 rule archive:
     """Target: archive every DEM run of this config that is not archived yet."""
     input:
         expand(f"{ARCHIVE}/{{scene}}/run.json", scene=TO_ARCHIVE),
+        [f"{ARCHIVE}/{scene}/{part}" for scene in set(TO_ARCHIVE) & set(LATERAL_SCENES) for part in LATERAL_PARTS],
