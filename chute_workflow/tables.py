@@ -1,4 +1,5 @@
-"""The result numbers of README.md and docs/model.md, written from the committed results.
+"""The result numbers of README.md and the docs (validation, performance, model), written from
+the committed results.
 
     python -m chute_workflow.tables            # rewrite every block below from the committed results
 
@@ -558,6 +559,9 @@ def _yaml(path: Path) -> dict:
 BLOCKS = {
     "README.md": {
         "default-closures": lambda: default_closures_markdown(_yaml(CLOSURE_SET)),
+        "validation-summary": lambda: BLOCKS["docs/validation.md"]["validation-summary"](),
+    },
+    "docs/validation.md": {
         "rheology-table": lambda: rheology_markdown(pd.read_csv(RHEOLOGY_TABLE), pd.read_csv(RHEOLOGY_POINTS)),
         "closure-study": lambda: closure_markdown(pd.read_csv(FORMS_TABLE), pd.read_csv(STUDY_TABLE)),
         "validation-table": lambda: validation_markdown(pd.read_csv(TABLE)),
@@ -567,12 +571,14 @@ BLOCKS = {
         "box-size": lambda: box_size_markdown(pd.read_csv(BOX_TABLE)),
         "campaigns": lambda: campaigns_markdown(pd.read_csv(FIRST_CAMPAIGN / "validation_metrics.csv"), pd.read_csv(TABLE),
                                                 _yaml(FIRST_CAMPAIGN / "calibration.yaml"), _yaml(CALIBRATION)),
+    },
+    "docs/performance.md": {
         "model-speed": lambda: model_speed_markdown(*(pd.read_csv(BENCHMARKS / f"continuum_{name}.csv") for name in
                                                       ("speed_baseline", "oneway", "sweep", "error_vs_runtime"))),
         "stability-row": lambda: stability_row_markdown(pd.read_csv(BENCHMARKS / "stability.csv")),
     },
     "continuum/README.md": {
-        "model-speed": lambda: BLOCKS["README.md"]["model-speed"](),
+        "model-speed": lambda: BLOCKS["docs/performance.md"]["model-speed"](),
         "error-table": lambda: error_table_markdown(pd.read_csv(BENCHMARKS / "continuum_error_vs_runtime.csv")),
         "stability-table": lambda: stability_table_markdown(pd.read_csv(BENCHMARKS / "stability.csv")),
         "stability-summary": lambda: stability_summary_markdown(pd.read_csv(BENCHMARKS / "stability.csv")),

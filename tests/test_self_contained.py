@@ -36,3 +36,17 @@ def test_the_paper_licence_and_citation_are_in_the_repository():
     assert title in (REPO / "docs/model.md").read_text() or title in (REPO / "README.md").read_text()
     assert (REPO / "LICENSE").read_text().startswith("MIT License")
     assert "docs/model.md" in (REPO / "README.md").read_text()
+
+
+def test_every_relative_link_of_the_readme_and_docs_resolves():
+    """The README is short and sends a reader to docs/: a moved page must not leave a dead link."""
+    pages = [REPO / "README.md", *sorted((REPO / "docs").glob("*.md")), REPO / "continuum/README.md",
+             REPO / "lammps_inputs/README.md"]
+    dead = [f"{page.relative_to(REPO)}: {target}" for page in pages
+            for target in re.findall(r"\]\(([^)#\s]+)(?:#[^)]*)?\)", page.read_text())
+            if not target.startswith(("http://", "https://")) and not (page.parent / target).exists()]
+    assert not dead, dead
+
+
+def test_the_readme_is_a_front_door_not_a_results_paper():
+    assert len((REPO / "README.md").read_text().splitlines()) <= 200

@@ -1,4 +1,4 @@
-"""The result numbers of README.md and docs/model.md are what the committed results give: the
+"""The result numbers of README.md and the docs are what the committed results give: the
 generated blocks are rewritten and compared, and each number quoted in the prose around them is
 computed again from the committed tables (CLAIMS)."""
 import json
@@ -236,8 +236,8 @@ def fresh_held_back(c):
             in_words(len(c.calibration["training"])), *(f"{study('paper', n):.3f}" for n in names))
 
 
-# Each phrase the README states, with {} where a number (or a word that depends on one) stands,
-# and how the committed results give it. A phrase missing from the README fails the test.
+# Each phrase the README or its docs pages state, with {} where a number (or a word that depends on one) stands,
+# and how the committed results give it. A phrase missing from them fails the test.
 CLAIMS = [
     ("a from the binned sigma_yy ({}) is {} a from the overburden weight ({}, the `check` column",
      lambda c: (f"{c.fit.at['a', 'fitted']:.3f}", "well above" if c.fit.at["a", "fitted"] > 2 * c.fit.at["a", "check"]
@@ -305,6 +305,15 @@ CLAIMS = [
 ]
 
 
+# The pages whose prose quotes results: the README and the pages its results moved to.
+PAGES = ("README.md", "docs/validation.md", "docs/performance.md")
+
+
+@cache
+def pages_text() -> str:
+    return "\n".join((REPO / page).read_text() for page in PAGES)
+
+
 def flat(text: str) -> str:
     return " ".join(text.split())
 
@@ -318,8 +327,9 @@ def test_generated_blocks_match_the_committed_results(relative):
 @pytest.mark.parametrize("phrase, compute", CLAIMS, ids=[phrase[:40] for phrase, _ in CLAIMS])
 def test_the_readme_prose_quotes_the_committed_results(phrase, compute):
     expected = phrase.format(*compute(committed()))
-    assert flat(expected) in flat((REPO / "README.md").read_text()), (
-        f"README.md should say {expected!r} (from the committed results): reread that sentence and correct it")
+    assert flat(expected) in flat(pages_text()), (
+        f"README.md or {', '.join(PAGES[1:])} should say {expected!r} (from the committed results): "
+        "reread that sentence and correct it")
 
 
 def test_the_validation_and_closure_tables():

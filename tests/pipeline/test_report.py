@@ -135,7 +135,7 @@ def test_committed_default_run_page_matches_the_committed_numbers():
     readme = (REPO / "README.md").read_text()
     shown = re.findall(r"\(docs/default_run/([\w.]+\.png)\)", readme)
     assert shown and all((docs / name).is_file() for name in shown)
-    section = readme[readme.index("## What the default run does"):readme.index("## Outputs")]
+    section = readme[readme.index("## What the default run does"):readme.index("## Scenes and configs")]
     # numbers inside a generated block come from committed results (chute_workflow.tables, tested there)
     section = re.sub(r"<!-- ([\w-]+): written by .*?<!-- \1 end -->", "", section, flags=re.S)
     assert not re.search(r"\b0\.\d{2,}|\b\d+ s\b|\bspheres\b.*\d", section), "the default-run section states numbers by hand"
