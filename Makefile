@@ -5,6 +5,9 @@ PY := $(VENV)/bin/python
 # error: each snakemake below is preceded by the check of its config files (file and line).
 CHECK := $(PY) -m chute_workflow.check
 CORES ?= 2
+# Snakemake's job blocks stay off the console (progress lines, errors and the summary stay);
+# `make run VERBOSE=1` brings them back.
+QUIET := $(if $(VERBOSE),,--quiet rules)
 # Rules call `python`, `lmp` and `snakemake` of the virtual environment, as if it were activated.
 export PATH := $(abspath $(VENV))/bin:$(PATH)
 
@@ -21,21 +24,21 @@ $(VENV)/.installed: requirements.txt pyproject.toml
 
 run: $(VENV)/.installed
 	$(CHECK)
-	$(VENV)/bin/snakemake --cores $(CORES)
+	$(VENV)/bin/snakemake --cores $(CORES) $(QUIET)
 
 # the README's default-run numbers and figures (docs/default_run/), from the default run's results
 docs: $(VENV)/.installed
 	$(CHECK)
-	$(VENV)/bin/snakemake --cores $(CORES) docs
+	$(VENV)/bin/snakemake --cores $(CORES) $(QUIET) docs
 
 # The validation campaign from the committed DEM archive (README "Validation campaign"): the
 # box-size study first (its table widens the validation's DEM noise), then the validation, then
 # the README tables and figures from what they wrote.
 validation: $(VENV)/.installed
 	$(CHECK) workflow/config/dem_box_size.yaml
-	$(VENV)/bin/snakemake --cores $(CORES) --configfile workflow/config/dem_box_size.yaml
+	$(VENV)/bin/snakemake --cores $(CORES) $(QUIET) --configfile workflow/config/dem_box_size.yaml
 	$(CHECK) workflow/config/validation.yaml
-	$(VENV)/bin/snakemake --cores $(CORES) --configfile workflow/config/validation.yaml
+	$(VENV)/bin/snakemake --cores $(CORES) $(QUIET) --configfile workflow/config/validation.yaml
 	$(MAKE) validation-docs
 
 VALIDATION_FIGURES := training_r1.5-lnb-f0.50_ycom:r1.5-lnb-f0.50-reduced/figures/ycom \

@@ -8,9 +8,13 @@
 # continuum (prepare scene from DEM -> solve, two-way and one-way),
 # compare (per-scene metrics and figures), report (all scenes), sweep (model-only what-if grids).
 
+import time
+
 from snakemake.utils import min_version
 
 min_version("9.0")
+
+RUN_STARTED = time.time()  # the end-of-run summary says how long the run took
 
 
 configfile: f"{workflow.basedir}/workflow/config/default.yaml"
@@ -71,12 +75,15 @@ localrules:
 
 
 onsuccess:
-    # the end of a run that made the report: per scene its errors and costs, and where to look
+    # the end of a run that made the report: per scene its errors and costs, where to look, the
+    # run's wall time and the DEM speed it reached
     import subprocess, sys
     metrics = Path(RESULTS) / "report/metrics.csv"
     if metrics.is_file():
+        dem_runs = [PLAN.dem_file(scene, "run.json") for scene in DEM_SCENES]
         subprocess.run([sys.executable, CONSOLE, "summary", str(metrics),
-                        "--report", str(Path(RESULTS) / "report/report.html")], check=False)
+                        "--report", str(Path(RESULTS) / "report/report.html"),
+                        "--wall-s", f"{time.time() - RUN_STARTED:.0f}", "--dem-runs", *dem_runs], check=False)
 
 
 onerror:

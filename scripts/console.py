@@ -4,9 +4,10 @@
         copies the job's output into LOG as it comes and puts one progress line per job on
         the console (stderr), the first at once, then at most every 10 s: time reached, speed, ETA. Warnings and
         errors go to the console at once.
-    python scripts/console.py summary results/report/metrics.csv [--report PATH]
-        the short table printed when a run ends: per scene its errors and costs, and where
-        the report is.
+    python scripts/console.py summary results/report/metrics.csv [--report PATH] [--wall-s S]
+            [--dem-runs RUN.json ...]
+        the short table printed when a run ends: per scene its errors and costs, where the
+        report is, how long the run took and the DEM speed it reached (atom-steps/s per core).
     python scripts/console.py failure SNAKEMAKE_LOG
         printed when a run fails: each failed job's rule and log, and snakemake's own log.
 
@@ -18,6 +19,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import json
 import math
 import re
 import sys
@@ -25,6 +27,10 @@ import time
 from pathlib import Path
 
 EVERY_S = 10.0
+# A rate and ETA are shown once the job has run this long and done this share of its time
+# (the model's first steps are tiny and its first line would promise days).
+ETA_AFTER_S = 5.0
+ETA_AFTER_SHARE = 1.0
 PROGRESS = re.compile(r"t\s*=\s*([-+0-9.eE]+)\s*/\s*([-+0-9.eE]+)")
 STAGE = re.compile(r"^\[(\w+)\]")
 LOUD = re.compile(r"^(error|warning|Traceback)|Error\b", re.IGNORECASE)
@@ -55,9 +61,11 @@ class Progress:
         if "ETA" in text:  # the DEM runner's own rate and ETA, per stage
             return f"{where}: {text.strip()[stage.end():].strip() if stage else text.strip()}"
         elapsed = self.now() - self.started
-        rate = t / elapsed if elapsed > 0 else 0.0
-        eta = (t_end - t) / rate if rate > 0 else math.inf
         share = 100 * t / t_end if t_end else 100.0
+        if elapsed < ETA_AFTER_S or share < ETA_AFTER_SHARE:  # a rate from the first step says nothing
+            return f"{where}: t = {t:.6g} / {t_end:g} ({share:.1f}%), {elapsed:.1f} s so far"
+        rate = t / elapsed
+        eta = (t_end - t) / rate if rate > 0 else math.inf
         return (f"{where}: t = {t:.6g} / {t_end:g} ({share:.1f}%), {rate:.3g} time units/s, "
                 f"ETA {clock(eta)}, {elapsed:.1f} s so far")
 
@@ -129,7 +137,38 @@ def number(text: str | None, digits: int) -> str:
     return "-" if not math.isfinite(value) else f"{value:.{digits}f}"
 
 
-def summary_text(metrics_csv: Path, report: Path | None) -> str:
+def dem_speed(run_files: list[Path]) -> tuple[float, int] | None:
+    """(atom-steps per second per core over the LAMMPS loops, runs) of the DEM run records
+    given, or None where none records it: the speed another machine scales a DEM time by."""
+    steps = seconds = 0.0
+    runs = 0
+    for path in run_files:
+        try:
+            record = json.loads(Path(path).read_text())
+        except (OSError, ValueError):
+            continue
+        if record.get("atom_steps") and record.get("lammps_loop_s"):
+            cores = int(record.get("mpi") or 1) * int(record.get("threads") or 1)
+            steps += float(record["atom_steps"])
+            seconds += float(record["lammps_loop_s"]) * cores
+            runs += 1
+    return (steps / seconds, runs) if runs else None
+
+
+def cost_line(wall_s: float | None, run_files: list[Path]) -> str | None:
+    """The run's wall time and the DEM speed it reached, for the end of the console."""
+    parts = []
+    if wall_s is not None:
+        parts.append(f"this run took {clock(wall_s)} wall")
+    speed = dem_speed(run_files)
+    if speed is not None:
+        parts.append(f"DEM ran at {speed[0] / 1e6:.2f} M atom-steps/s per core ({speed[1]} run(s); "
+                     "scale DEM times by it on another machine)")
+    return "; ".join(parts) if parts else None
+
+
+def summary_text(metrics_csv: Path, report: Path | None, wall_s: float | None = None,
+                 dem_runs: list[Path] | None = None) -> str:
     rows = summary_rows(metrics_csv)
     header = ("scene", "model", "ycom_L err", "ycom_S err", "f_L err", "v_x err", "DEM s", "model s")
     body = [(r["scene"], r["model"] or "-", number(r.get("ycom_L"), 3), number(r.get("ycom_S"), 3),
@@ -142,6 +181,9 @@ def summary_text(metrics_csv: Path, report: Path | None) -> str:
              "(v_x / largest DEM v_x); costs are wall seconds", f"all metrics: {metrics_csv}"]
     if report is not None and report.is_file():
         notes.append(f"report: {report.resolve()}")
+    cost = cost_line(wall_s, dem_runs or [])
+    if cost:
+        notes.append(cost)
     return "\n".join(lines + notes)
 
 
@@ -189,6 +231,8 @@ def main(argv: list[str] | None = None) -> int:
     summary = commands.add_parser("summary", help="per scene: errors and costs from metrics.csv")
     summary.add_argument("metrics", type=Path)
     summary.add_argument("--report", type=Path)
+    summary.add_argument("--wall-s", type=float, help="the run's wall time, seconds")
+    summary.add_argument("--dem-runs", type=Path, nargs="*", default=[], help="the run's DEM run.json files")
     failure = commands.add_parser("failure", help="a failed run: each failed job's log")
     failure.add_argument("logs", type=Path, nargs="*", help="snakemake's log of the run")
     args = parser.parse_args(argv)
@@ -199,7 +243,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.command == "failure":
         print(failure_text(args.logs), file=sys.stderr)
         return 0
-    print(summary_text(args.metrics, args.report))
+    print(summary_text(args.metrics, args.report, args.wall_s, args.dem_runs))
     return 0
 
 

@@ -2,6 +2,7 @@
 them, the rheology and solids-fraction checks, the validation table with the training scenes
 named, and the seed-to-seed DEM noise."""
 import importlib.util
+import json
 import re
 import subprocess
 import sys
@@ -156,14 +157,17 @@ def test_progress_lines_at_most_every_interval_with_speed_and_eta():
     clock = Clock()
     watch = console.Progress("s1 model", every=10, now=clock)
     clock.now = 1.0
+    # the first step: no rate yet, so no ETA (it would promise hours from one tiny step)
+    assert watch.feed("t = 7.8e-06 / 200") == ["s1 model: t = 7.8e-06 / 200 (0.0%), 1.0 s so far"]
+    clock.now = 11.0
     first = watch.feed("[####    ] t =         50 / 200   25.0%     1.0 s")
-    assert first == ["s1 model: t = 50 / 200 (25.0%), 50 time units/s, ETA 00:00:03, 1.0 s so far"]
-    clock.now = 5.0
+    assert first == ["s1 model: t = 50 / 200 (25.0%), 4.55 time units/s, ETA 00:00:33, 11.0 s so far"]
+    clock.now = 15.0
     assert watch.feed("t = 100 / 200") == []  # within 10 s of the last line: held back
     assert watch.feed("warning: g(f_L) interpolated") == ["s1 model: warning: g(f_L) interpolated"]  # at once
-    clock.now = 12.0
-    assert watch.feed("t = 150 / 200") == ["s1 model: t = 150 / 200 (75.0%), 12.5 time units/s, ETA 00:00:04, 12.0 s so far"]
-    clock.now = 13.0
+    clock.now = 22.0
+    assert watch.feed("t = 150 / 200") == ["s1 model: t = 150 / 200 (75.0%), 6.82 time units/s, ETA 00:00:07, 22.0 s so far"]
+    clock.now = 23.0
     watch.feed("[flow] t = 200 / 200 (100.0%), 0.5 time units/s, ETA 00:00:00")
     assert watch.close() == ["s1 model flow: t = 200 / 200 (100.0%), 0.5 time units/s, ETA 00:00:00"]  # the end
     assert watch.close() == []
@@ -188,6 +192,19 @@ def test_run_summary_names_each_scene_with_errors_costs_and_the_report(tmp_path)
     assert rows[("mix", "continuum")] == ["0.070", "0.070", "0.120", "0.120", "300", "2.5"]
     assert rows[("mono", "continuum")][:2] == ["-", "0.070"] and rows[("alone", "continuum")][4] == "-"
     assert text.splitlines()[-1] == f"report: {(tmp_path / 'report.html').resolve()}"
+
+
+def test_run_summary_ends_with_the_wall_time_and_the_dem_speed(tmp_path):
+    """What lets a reader on another machine scale the times: atom-steps per second per core
+    over the LAMMPS loops, summed over the runs (a run on 2 ranks counts its core-seconds)."""
+    metrics_frame().to_csv(tmp_path / "metrics.csv", index=False)
+    runs = []
+    for name, steps, loop, mpi in (("a", 4e9, 1000.0, 1), ("b", 6e9, 500.0, 2)):
+        runs.append(tmp_path / f"{name}.json")
+        runs[-1].write_text(json.dumps({"atom_steps": steps, "lammps_loop_s": loop, "mpi": mpi, "threads": 1}))
+    text = console.summary_text(tmp_path / "metrics.csv", None, wall_s=195.0, dem_runs=[*runs, tmp_path / "gone.json"])
+    assert text.splitlines()[-1].startswith("this run took 00:03:15 wall; DEM ran at 5.00 M atom-steps/s per core (2 run(s)")
+    assert console.cost_line(None, []) is None
 
 
 def test_a_failed_run_names_each_failed_jobs_log(tmp_path):
