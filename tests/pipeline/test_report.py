@@ -49,8 +49,12 @@ def test_report_sections(tmp_path):
     calibration = tmp_path / "calibration.yaml"
     calibration.write_text(yaml.safe_dump({"params": {"c": 1.7, "a": 0.05}, "fitted": ["c"], "training": ["s1"],
                                            "frozen_from_measurement": ["a"]}))
+    validation_table = tmp_path / "validation_metrics.csv"
+    pd.DataFrame([dict(scene="s1", role="held_back", size_ratio=1.5, ycom_error=0.0123, ycom_dem_band=0.01,
+                       ycom_seed_noise=0.005, f_L_profile_error=0.1, f_L_seed_noise=0.05, v_x_profile_error=0.1,
+                       v_x_seed_noise=0.05, goal="ycom_error <= 0.03", goal_met=True)]).to_csv(validation_table, index=False)
     validation = {"rheology_figure": png(tmp_path / "rheology.png"), "rheology_table": str(runtime),
-                  "calibration": str(calibration), "validation_table": str(metrics), "dem_noise": str(runtime),
+                  "calibration": str(calibration), "validation_table": str(validation_table), "dem_noise": str(runtime),
                   "solids_fraction_figure": png(tmp_path / "sfc.png"), "solids_fraction_table": str(runtime),
                   "box_size_figure": png(tmp_path / "box.png"), "box_size_table": str(runtime)}
     out = tmp_path / "report.html"
@@ -60,9 +64,39 @@ def test_report_sections(tmp_path):
     assert text.count("<img") == 2 + 1 + 1 + 1 + 1
     assert "DEM box size" in text
     assert "Seed-to-seed DEM noise" in text and "g(f_L)" in text
-    assert "Scene s1" in text and "0.0123" in text
+    assert "Scene s1" in text and "0.0123" in text and "met (0.03)" in text
     assert "Training scenes: s1" in text and "c = 1.7" in text and "frozen from DEM measurement: a" in text
     assert "centre-of-mass height" in text.lower()  # the ycom caption is there
+    # the verdict leads: before the contents and before the first figure
+    assert text.index("Does the model hold?") < text.index("<h2>Contents") < text.index("<img")
+
+
+def test_verdict_rows_judge_each_error_against_the_dem_noise():
+    rows = html_report.verdict_rows(metrics_frame(), None)
+    # the model-only scene has nothing to judge; a monodisperse scene has no f_L
+    assert list(zip(rows["scene"], rows["model"])) == [("mix", "two-way"), ("mix", "one-way"), ("mono", "two-way")]
+    mix = rows.iloc[0]
+    # ycom: the worse of the two species (ycom_L 0.07, ycom_S 0.07 here), noise 0.002
+    assert mix["ycom error, worse species (x DEM noise)"] == "0.070 (35.0x)"
+    assert rows.iloc[2]["f_L profile (x DEM noise)"] == "-"
+
+
+def test_campaign_verdict_puts_held_back_scenes_first_with_their_goal():
+    table = pd.DataFrame([
+        dict(scene="t", role="training", size_ratio=1.5, ycom_error=0.01, ycom_dem_band=0.01, ycom_seed_noise=0.005,
+             f_L_profile_error=0.1, f_L_seed_noise=0.05, v_x_profile_error=0.1, v_x_seed_noise=0.05, goal=None,
+             goal_met=None),
+        dict(scene="h3", role="held_back", size_ratio=3.0, ycom_error=0.2, ycom_dem_band=0.02, ycom_seed_noise=0.01,
+             f_L_profile_error=0.2, f_L_seed_noise=0.1, v_x_profile_error=0.2, v_x_seed_noise=0.1,
+             goal="ycom_error <= 0.05", goal_met=False),
+        dict(scene="h1", role="held_back", size_ratio=1.5, ycom_error=0.02, ycom_dem_band=float("nan"),
+             ycom_seed_noise=0.01, f_L_profile_error=0.1, f_L_seed_noise=0.05, v_x_profile_error=0.1,
+             v_x_seed_noise=0.05, goal="ycom_error <= 0.03", goal_met=True)])
+    rows = html_report.verdict_rows(metrics_frame(), table)
+    assert rows["scene"].tolist() == ["h1", "h3", "t"]
+    assert rows["goal"].tolist() == ["met (0.03)", "missed (0.05)", "-"]
+    # without a box-size band, the seed noise is the band
+    assert rows.iloc[0]["ycom error, worse species (x DEM band)"] == "0.020 (2.0x)"
 
 
 def metrics_frame():
@@ -232,6 +266,8 @@ def test_report_renders_in_a_browser_within_the_page(chromium, tmp_path):
     out = tmp_path / "report.html"
     html_report.main(tmp_path / "metrics.csv", runtime, png(tmp_path / "evr.png"), figures, REPO / "workflow/report", out)
     assert_renders_within_the_page(chromium, out, tmp_path)
+    text = out.read_text()
+    assert text.index('id="verdict"') < text.index("<img")  # the verdict before the first figure
 
 
 def test_ycom_summary_has_one_panel_per_size_ratio_in_units_of_h(tmp_path):

@@ -1,5 +1,8 @@
-"""One self-contained HTML page: scene list, metrics table, error against run time, and every
-figure with its caption (the same captions as `snakemake --report`)."""
+"""One self-contained HTML page that answers "does the model hold?" first: a verdict table (one
+compact row per scene and model, each error beside the DEM noise it is judged against, met or
+missed where the scene has a goal), on a campaign the ycom summary figure, then a contents list,
+the checks and tables, and per scene its figures in a grid, each with its caption (the same
+captions as `snakemake --report`). The long-form metrics fold away (metrics.csv has them all)."""
 import base64
 import html
 import json
@@ -9,9 +12,9 @@ import pandas as pd
 import yaml
 
 
-def image(path: str) -> str:
+def image(path: str, width: str = "48%") -> str:
     data = base64.b64encode(Path(path).read_bytes()).decode()
-    return f'<img src="data:image/png;base64,{data}" style="max-width:48%;margin:4px">'
+    return f'<img src="data:image/png;base64,{data}" style="max-width:{width};margin:4px">'
 
 
 def caption(report_dir: Path, name: str) -> str:
@@ -50,9 +53,77 @@ def wide_metrics(metrics: pd.DataFrame) -> pd.DataFrame:
     return wide.reset_index()
 
 
+def worse_species(metrics: pd.DataFrame) -> pd.DataFrame:
+    """Per (scene, model) of metrics.csv: the ycom error of the worse species and its DEM noise,
+    and the f_L and v_x profile errors with theirs (NaN where a scene has no such quantity)."""
+    metrics = metrics.assign(model=metrics["model"].fillna("")) if "model" in metrics else metrics.assign(model="")
+    rows = []
+    for (scene, model), group in metrics.groupby(["scene", "model"], sort=False):
+        by = group.set_index("quantity")
+        row = {"scene": scene, "model": model}
+        ycom = by.reindex(["ycom_L", "ycom_S"]).dropna(subset=["error"]) if "error" in by else by.iloc[:0]
+        worst = ycom["error"].idxmax() if len(ycom) else None
+        row["ycom_error"] = ycom.at[worst, "error"] if worst else float("nan")
+        row["ycom_noise"] = ycom.at[worst, "dem_noise"] if worst and "dem_noise" in ycom else float("nan")
+        for quantity, key in (("f_L_profile", "f_L"), ("v_x_profile", "v_x")):
+            present = quantity in by.index and "error" in by
+            row[f"{key}_error"] = by.at[quantity, "error"] if present else float("nan")
+            row[f"{key}_noise"] = by.at[quantity, "dem_noise"] if present and "dem_noise" in by else float("nan")
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def _judged(error: float, noise: float) -> str:
+    """'0.015 (4.9x)': an error and how many times the DEM noise it is; '-' where none."""
+    if pd.isna(error):
+        return "-"
+    times = f" ({error / noise:.1f}x)" if pd.notna(noise) and noise > 0 else ""
+    return f"{error:.3f}{times}"
+
+
+ROLE_ORDER = {"held_back": 0, "training": 1, "replica": 2, "check": 3}
+
+
+def verdict_rows(metrics: pd.DataFrame, validation: pd.DataFrame | None) -> pd.DataFrame:
+    """The verdict table's rows: from the validation table where the run has one (its role,
+    goal and DEM band: the seed noise and finite-size error), else from metrics.csv (the
+    window-to-window DEM noise, a lower bound)."""
+    if validation is not None:
+        table = validation.assign(order=validation["role"].map(ROLE_ORDER)).sort_values(["order", "size_ratio", "scene"])
+        verdict = [("met" if str(met).lower() == "true" else "missed") + f" ({goal.split('<=')[-1].strip()})"
+                   if isinstance(goal, str) and goal else "-" for goal, met in zip(table["goal"], table["goal_met"])]
+        band = table["ycom_dem_band"].where(table["ycom_dem_band"].notna(), table["ycom_seed_noise"])
+        return pd.DataFrame({
+            "scene": table["scene"], "role": table["role"].str.replace("_", " "), "r": table["size_ratio"].map("{:g}".format),
+            "ycom error, worse species (x DEM band)": [_judged(e, n) for e, n in zip(table["ycom_error"], band)],
+            "f_L profile (x seed noise)": [_judged(e, n) for e, n in zip(table["f_L_profile_error"], table["f_L_seed_noise"])],
+            "v_x profile (x seed noise)": [_judged(e, n) for e, n in zip(table["v_x_profile_error"], table["v_x_seed_noise"])],
+            "goal": verdict})
+    worse = worse_species(metrics)
+    worse = worse[worse[["ycom_error", "f_L_error", "v_x_error"]].notna().any(axis=1)]  # a model-only scene has none
+    return pd.DataFrame({
+        "scene": worse["scene"], "model": worse["model"].str.replace("continuum_oneway", "one-way").str.replace(
+            "continuum", "two-way"),
+        "ycom error, worse species (x DEM noise)": [_judged(e, n) for e, n in zip(worse["ycom_error"], worse["ycom_noise"])],
+        "f_L profile (x DEM noise)": [_judged(e, n) for e, n in zip(worse["f_L_error"], worse["f_L_noise"])],
+        "v_x profile (x DEM noise)": [_judged(e, n) for e, n in zip(worse["v_x_error"], worse["v_x_noise"])]})
+
+
+def verdict_section(metrics: pd.DataFrame, validation_table: str | None, report_dir: Path) -> list:
+    table = pd.read_csv(validation_table) if validation_table else None
+    name = "verdict_validation" if table is not None else "verdict"
+    return ['<h2 id="verdict">Does the model hold?</h2>', caption(report_dir, name),
+            f'<div class="verdict">{verdict_rows(metrics, table).to_html(index=False, escape=True)}</div>']
+
+
+def folded(title: str, body: list) -> str:
+    return f"<details><summary>{html.escape(title)}</summary>{''.join(body)}</details>"
+
+
 def validation_section(files: dict, report_dir: Path) -> list:
     """Rheology check, solids-fraction check, calibration, validation table, seed-to-seed DEM
-    noise and the DEM box-size study, where this config made or names them."""
+    noise and the DEM box-size study, where this config made or names them (the ycom summary
+    leads the page, beside the verdict)."""
     parts = []
     if "rheology_figure" in files:
         parts += ["<h2>DEM rheology against the published one</h2>", caption(report_dir, "rheology_fit"),
@@ -70,9 +141,6 @@ def validation_section(files: dict, report_dir: Path) -> list:
                   f"<p>Training scenes: {html.escape(', '.join(calibration['training']))}. Fitted: "
                   f"{html.escape(fitted)}; frozen from DEM measurement: {html.escape(frozen)}.</p>",
                   table(files["validation_table"])]
-    if "ycom_summary" in files:
-        parts += ["<h2>Every size ratio: species centre of mass against time</h2>",
-                  caption(report_dir, "ycom_summary"), image(files["ycom_summary"])]
     if "dem_noise" in files:
         parts += ["<h2>Seed-to-seed DEM noise</h2>", caption(report_dir, "dem_noise"), table(files["dem_noise"])]
     if "box_size_figure" in files:
@@ -97,24 +165,50 @@ def closures_used(scene_dir: Path) -> str:
     return f"<p>Model runs: {'<br>'.join(lines)}</p>" if lines else ""
 
 
+STYLE = ("body{font-family:sans-serif;max-width:1100px;margin:auto}"
+         "table{border-collapse:collapse;font-size:12px;display:block;overflow-x:auto}"
+         "td,th{border:1px solid #ccc;padding:2px 6px}.caption{font-size:13px;color:#333}"
+         ".verdict table{font-size:13px}.verdict td:first-child{white-space:nowrap}"
+         ".grid{display:grid;grid-template-columns:repeat(2,minmax(0,1fr));gap:8px}"
+         ".grid img{max-width:100%}summary{cursor:pointer;font-weight:bold;margin:8px 0}")
+
+
+def anchor(scene: str) -> str:
+    return "scene-" + "".join(c if c.isalnum() or c in "-_." else "-" for c in scene)
+
+
 def main(metrics_csv, runtime_csv, runtime_png, figures, report_dir, out, validation=None):
     report_dir = Path(report_dir)
-    parts = ["<!doctype html><html><head><meta charset=utf-8><title>chute-seg validation report</title>",
-             "<style>body{font-family:sans-serif;max-width:1100px;margin:auto}table{border-collapse:collapse;"
-             "font-size:12px;display:block;overflow-x:auto}td,th{border:1px solid #ccc;padding:2px 6px}.caption{font-size:13px;color:#333}"
-             "</style></head><body><h1>chute-seg validation report</h1>",
-             caption(report_dir, "workflow"),
-             "<h2>Metrics (all scenes)</h2>", caption(report_dir, "metrics"),
-             html_table(wide_metrics(pd.read_csv(metrics_csv))),
-             "<h2>Error against run time</h2>", caption(report_dir, "error_vs_runtime"), image(runtime_png),
-             table(runtime_csv), *validation_section(validation or {}, report_dir)]
+    validation = validation or {}
+    metrics = pd.read_csv(metrics_csv)
     by_scene = {}
     for path in figures:
         by_scene.setdefault(Path(path).parent.parent.name, []).append(path)
+    contents = [("verdict", "Does the model hold?"), ("runtime", "Error against run time")]
+    contents += [("checks", "Checks and tables of the campaign")] if validation else []
+    contents += [(anchor(scene), f"Scene {scene}") for scene in sorted(by_scene)]
+    parts = ["<!doctype html><html><head><meta charset=utf-8><title>chute-seg validation report</title>",
+             f"<style>{STYLE}</style></head><body><h1>chute-seg validation report</h1>",
+             *verdict_section(metrics, validation.get("validation_table"), report_dir)]
+    if "ycom_summary" in validation:
+        parts += ["<h3>Every size ratio: species centre of mass against time</h3>", caption(report_dir, "ycom_summary"),
+                  image(validation["ycom_summary"], "100%")]
+    parts += ["<h2>Contents</h2><ul>" + "".join(f'<li><a href="#{key}">{html.escape(title)}</a></li>'
+                                               for key, title in contents) + "</ul>",
+              caption(report_dir, "workflow"),
+              folded("All metrics (every scene, model and quantity; metrics.csv)",
+                     [caption(report_dir, "metrics"), html_table(wide_metrics(metrics))]),
+              '<h2 id="runtime">Error against run time</h2>', caption(report_dir, "error_vs_runtime"),
+              image(runtime_png), folded("Its table (error_vs_runtime.csv)", [table(runtime_csv)])]
+    if validation:
+        parts += ['<h2 id="checks">Checks and tables of the campaign</h2>',
+                  *validation_section(validation, report_dir)]
     for scene, paths in sorted(by_scene.items()):
-        parts += [f"<h2>Scene {html.escape(scene)}</h2>", closures_used(Path(paths[0]).parent.parent)]
-        for path in paths:
-            parts.append(f"<div>{image(path)}{caption(report_dir, Path(path).stem)}</div>")
+        parts += [f'<h2 id="{anchor(scene)}">Scene {html.escape(scene)}</h2>', closures_used(Path(paths[0]).parent.parent),
+                  '<div class="grid">']
+        parts += [f"<div>{image(path, '100%')}{caption(report_dir, Path(path).stem)}</div>"
+                  for path in paths]
+        parts.append("</div>")
     parts.append("</body></html>")
     out = Path(out)
     temporary = out.with_name(f".{out.name}.tmp")  # never a half-written report
