@@ -19,8 +19,10 @@ leaves a file that looks complete.
 """
 from __future__ import annotations
 
+import errno
 import json
 import os
+import shutil
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Mapping
 
@@ -64,12 +66,23 @@ def _write_csv(frame, path: str | Path, columns: tuple[str, ...], what: str) -> 
     _replace_atomically(Path(path), write)
 
 
+class NoSpaceError(OSError):
+    """A contract file could not be written whole for lack of disk space (nothing was left)."""
+
+
 def _replace_atomically(path: Path, write) -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
     try:
         write(tmp)
         os.replace(tmp, path)
+    except OSError as error:
+        if error.errno != errno.ENOSPC:
+            raise
+        written = tmp.stat().st_size if tmp.exists() else 0
+        raise NoSpaceError(errno.ENOSPC, f"{path}: no space left on its disk after {written / 1e6:.3g} MB of it "
+                           f"(it needs more than that; {shutil.disk_usage(path.parent).free / 1e6:.3g} MB free); "
+                           "nothing was written in its place") from None
     finally:
         tmp.unlink(missing_ok=True)
 

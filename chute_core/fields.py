@@ -217,6 +217,11 @@ FIELDS: tuple[Field, ...] = (
     _f("dem", "lateral_every", "number", "dump sphere positions this often for the lateral-structure "
        "maps and index (lateral.csv, lateral_index.csv; unset: no dump)", "dem", unit="(d/g)^1/2", low=0.0,
        low_open=True, rule="a multiple of 0.1, <= t_end"),
+    _f("dem", "max_cpu_hours", "number", "refuse a scene whose DEM would take longer (priced from its numbers at "
+       "2 M atom-steps/s per core, lammps_inputs/price.py)", "dem", default=5000.0, unit="CPU hours", low=0.0,
+       low_open=True),
+    _f("dem", "max_disk_gb", "number", "refuse a scene whose DEM outputs would take more disk (priced the same way)",
+       "dem", default=20.0, unit="GB", low=0.0, low_open=True),
     _f("dem", "neighbor", "choice", "neighbour-list style; multi bins each species by its own cutoff",
        "dem", default="bin", choices=("bin", "multi")),
 )

@@ -31,10 +31,12 @@ class ModelPool:
 
     def __init__(self, workers: int = 1):
         self.workers = max(1, int(workers))
-        # fork: the workers inherit the imported solver instead of importing it again (the scenes
-        # go to them and the time series come back pickled); Linux, as the rest of the workflow
-        self._pool = (ProcessPoolExecutor(self.workers, mp_context=multiprocessing.get_context("fork"))
-                      if self.workers > 1 else None)
+        # forkserver, not fork: forking a process that runs threads (Snakemake's, a BLAS pool)
+        # can copy a lock held by another thread and hang the child. The server is started once
+        # with the solver preloaded, so each worker still starts without importing it again.
+        context = multiprocessing.get_context("forkserver")
+        context.set_forkserver_preload(["continuum", "chute_workflow.model_pool"])
+        self._pool = ProcessPoolExecutor(self.workers, mp_context=context) if self.workers > 1 else None
 
     def map(self, scenes: list[dict]) -> list[dict]:
         if self._pool is None or len(scenes) < 2:

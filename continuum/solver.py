@@ -73,7 +73,7 @@ def numerics_for(scene: Scene) -> tuple[Numerics, dict[str, Any]]:
     memory = output_memory_gb(scene, numerics.cells)
     if memory > options["memory_limit_gb"]:
         raise SceneError(f"scene '{scene.name}': field 'continuum.memory_limit_gb': the outputs would take "
-                         f"{memory:.2g} GB ({len(output_times(scene))} outputs x {numerics.cells} cells x "
+                         f"{memory:.2g} GB ({output_count(scene)} outputs x {numerics.cells} cells x "
                          f"{len(PROFILE_FIELDS)} fields), above the limit of {options['memory_limit_gb']:g} GB; "
                          "raise output_every or lower t_end or continuum.cells (or raise the limit)")
     return numerics, options
@@ -99,9 +99,14 @@ def regime(scene: Scene, params: Parameters) -> tuple[str, str]:
     return "ok", "steady flow possible"
 
 
+def output_count(scene: Scene) -> int:
+    """How many output times the scene asks for (t = 0 included), from its numbers alone: what
+    every guard prices before anything of that length is allocated."""
+    return int(math.floor(scene.t_end / scene.output_every + 1e-9)) + 1
+
+
 def output_times(scene: Scene) -> np.ndarray:
-    count = int(math.floor(scene.t_end / scene.output_every + 1e-9))
-    return scene.output_every * np.arange(count + 1)
+    return scene.output_every * np.arange(output_count(scene))
 
 
 def build_model(scene: Scene, params: Parameters, numerics: Numerics,
@@ -129,7 +134,7 @@ def build_model(scene: Scene, params: Parameters, numerics: Numerics,
 
 def output_memory_gb(scene: Scene, cells: int) -> float:
     """Memory of the output arrays: outputs x cells x profile fields x 8 bytes, in GB."""
-    return len(output_times(scene)) * cells * len(PROFILE_FIELDS) * 8 / 1e9
+    return output_count(scene) * cells * len(PROFILE_FIELDS) * 8 / 1e9
 
 
 def derived_outputs(model: ChuteModel) -> Callable[[np.ndarray, np.ndarray], dict[str, np.ndarray]]:

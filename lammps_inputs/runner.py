@@ -8,6 +8,7 @@ and "complete" only once the contract CSVs (or, with raw_only, the raw files) ar
 """
 from __future__ import annotations
 
+import ctypes
 import math
 import os
 import re
@@ -29,7 +30,8 @@ from .binning import bin_outputs, slip, write_contract
 from .generate import INPUT_FILES, SETUP_FILE, generate, scene_fingerprint
 from .lateral import write_lateral_tables
 from .lammps_env import lmp_binary, mpi_launch, subprocess_env
-from .settings import DemSettings, load_dem_settings
+from .price import free_space_check
+from .settings import DemSettings, load_dem_settings, scene_price
 
 RESTARTS_KEPT = 2
 PROGRESS_EVERY_S = 10.0
@@ -120,13 +122,47 @@ class StageWatch:
                 f"{rate:.3g} time units/s, ETA {eta_text}")
 
 
+LAMMPS_GROUP_FILE = "lammps.pgid"  # the process group of the LAMMPS now running, while it runs
+
+
+def _die_with_parent() -> None:
+    """In the LAMMPS child before exec: SIGKILL it when the runner dies, even by SIGKILL (Linux
+    prctl PR_SET_PDEATHSIG; elsewhere the next attempt ends the stray by its recorded group)."""
+    try:
+        libc = ctypes.CDLL("libc.so.6", use_errno=True)
+        libc.prctl(1, signal.SIGKILL, 0, 0, 0)  # 1 = PR_SET_PDEATHSIG
+    except OSError:
+        pass
+
+
+def end_stray_lammps(out: Path, progress: Callable[[str], None]) -> None:
+    """A LAMMPS left running by a runner that was killed outright (its group recorded in out):
+    ended before a new attempt touches the same restart files."""
+    recorded = out / LAMMPS_GROUP_FILE
+    if not recorded.is_file():
+        return
+    try:
+        group = int(recorded.read_text().strip())
+        # the group's leader must still be LAMMPS or its launcher: a reused pid is left alone
+        command = Path(f"/proc/{group}/cmdline").read_bytes().replace(b"\0", b" ").decode(errors="replace")
+        if "lmp" in command or "mpiexec" in command:
+            os.killpg(group, signal.SIGKILL)
+            progress(f"[runner] ended a stray LAMMPS (process group {group}) left by a killed attempt")
+    except (ValueError, OSError):
+        pass
+    recorded.unlink(missing_ok=True)
+
+
 def run_lammps(out: Path, launch: Launch, args: list[str], watch: StageWatch, log_name: str) -> None:
     """Run one LAMMPS stage in out; raise DemRunError with the reason if it fails."""
     cmd = launch.command("-in", args[0], "-log", log_name, "-nocite", *args[1:])
     where = out / log_name if log_name != "none" else out
-    # own process group: a failure, Ctrl-C or SIGTERM of the runner stops mpiexec and its ranks too
+    # own process group: a failure, Ctrl-C or SIGTERM of the runner stops mpiexec and its ranks
+    # too; and it dies with the runner, whose SIGKILL no handler sees
     proc = subprocess.Popen(cmd, cwd=out, env=subprocess_env(launch.threads), stdout=subprocess.PIPE,
-                            stderr=subprocess.STDOUT, text=True, bufsize=1, start_new_session=True)
+                            stderr=subprocess.STDOUT, text=True, bufsize=1, start_new_session=True,
+                            preexec_fn=_die_with_parent)
+    (out / LAMMPS_GROUP_FILE).write_text(f"{proc.pid}\n")
     failure = None
     try:
         assert proc.stdout is not None
@@ -141,6 +177,7 @@ def run_lammps(out: Path, launch: Launch, args: list[str], watch: StageWatch, lo
         raise
     finally:
         proc.wait()
+        (out / LAMMPS_GROUP_FILE).unlink(missing_ok=True)
     if failure:
         raise DemRunError(failure)
     if proc.returncode != 0 or watch.errors:
@@ -334,6 +371,8 @@ def run_scene(scene_source, out_dir: str | Path, threads: int = 1, mpi: int = 1,
                  "resuming from its last restart")
         write_record({**previous, "status": "interrupted",
                       "error": "killed: the process ended without recording why"}, out)
+    end_stray_lammps(out, progress)
+    free_space_check(out, scene_price(scene, settings))
     ledger = read_costs(out, previous, progress)
     earlier_wall = ledger.get("wall_s", 0.0)
     earlier_cpu = ledger.get("cpu_s", 0.0)

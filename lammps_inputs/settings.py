@@ -14,6 +14,8 @@ from chute_core.fields import check_section, static_default
 from chute_core.scene import Scene, SceneError
 from chute_core.species import species_diameters
 
+from .price import check_price, dem_price
+
 # A layer above this many spheres is refused before any geometry is built: about 1 GB of
 # LAMMPS memory and, at ~5 M atom-steps/s per core, over two days per 1000 time units on 16 cores.
 MAX_SPHERES = 2_000_000
@@ -52,6 +54,8 @@ class DemSettings:
     diffusion_from: float | None
     neighbor: str = "bin"
     lateral_every: float | None = None
+    max_cpu_hours: float = 5000.0
+    max_disk_gb: float = 20.0
 
     def as_record(self) -> dict[str, Any]:
         return asdict(self)
@@ -173,7 +177,7 @@ def load_dem_settings(scene: Scene) -> DemSettings:
     if lateral_every is not None and len(species_diameters(scene)) < 2:
         raise _fail(scene, "lateral_every", "is set for a layer of one species (allowed: a mixture of two; "
                     "the lateral maps and index are of f_L)")
-    return DemSettings(
+    settings = DemSettings(
         box=(float(box[0]), float(box[1])), seed=value("seed"), contact=value("contact"), kn=float(kn),
         kt_ratio=float(value("kt_ratio")), friction=float(value("friction")), restitution=float(restitution),
         tangential_damping=float(value("tangential_damping")), dt=float(dt),
@@ -185,7 +189,18 @@ def load_dem_settings(scene: Scene) -> DemSettings:
         thermo_every=float(value("thermo_every")), diagnostics=value("diagnostics"),
         size_spread=float(size_spread), diffusion_from=_optional_float(diffusion_from),
         neighbor=value("neighbor"), lateral_every=_optional_float(lateral_every),
+        max_cpu_hours=float(value("max_cpu_hours")), max_disk_gb=float(value("max_disk_gb")),
     )
+    check_price(scene, scene_price(scene, settings), settings.max_cpu_hours, settings.max_disk_gb)
+    return settings
+
+
+def scene_price(scene: Scene, settings: DemSettings):
+    """The DEM run's price (lammps_inputs.price) from the numbers alone, before any geometry: the
+    loose lattice stands about twice the settled height, which sets the settling time."""
+    t_settle = settings.t_settle or default_t_settle(2.0 * scene.layer_height)
+    spheres = estimated_spheres(scene, settings.box, settings.packing_fraction)
+    return dem_price(scene, settings, spheres, t_settle)
 
 
 def _optional_float(value) -> float | None:

@@ -5,13 +5,17 @@ from __future__ import annotations
 
 import json
 import shutil
+import signal
 import subprocess
 import sys
+import time
+from pathlib import Path
 
 import pytest
+import yaml
 
 from lammps_inputs import generate, run_scene
-from lammps_inputs.runner import flow_restarts
+from lammps_inputs.runner import LAMMPS_GROUP_FILE, flow_restarts
 
 from .conftest import tiny_scene
 
@@ -119,3 +123,58 @@ def test_a_second_runner_in_the_same_folder_is_refused(reference, tmp_path):
     finally:
         sleeper.kill()
         sleeper.wait()
+
+
+def test_lammps_dies_with_a_runner_killed_outright_and_the_rerun_completes(reference, tmp_path):
+    """SIGKILL of the runner (no handler runs) takes its LAMMPS with it (parent-death signal);
+    a stray one left anyway (recorded group) is ended by the next attempt, which completes."""
+    out = tmp_path / "killed"
+    scene_file = tmp_path / "scene.yaml"
+    scene_file.write_text(yaml.safe_dump(short_scene()))
+    runner = subprocess.Popen([sys.executable, "-m", "lammps_inputs", "run", str(scene_file), "--out", str(out)],
+                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.monotonic() + 60
+    while not (out / LAMMPS_GROUP_FILE).is_file() and time.monotonic() < deadline:
+        time.sleep(0.05)
+    group = int((out / LAMMPS_GROUP_FILE).read_text())
+    runner.kill()
+    runner.wait()
+    gone_by = time.monotonic() + 10
+    while Path(f"/proc/{group}").exists() and time.monotonic() < gone_by:
+        time.sleep(0.05)
+    lammps_status = Path(f"/proc/{group}/stat").read_text().split()[2] if Path(f"/proc/{group}").exists() else "gone"
+    assert lammps_status in ("gone", "Z"), f"LAMMPS (pid {group}) outlived its killed runner: state {lammps_status}"
+    # a stray LAMMPS recorded in the folder (a stand-in named like it) is ended before the rerun
+    stray = subprocess.Popen(["bash", "-c", "exec -a lmp-stray sleep 60"], start_new_session=True)
+    (out / LAMMPS_GROUP_FILE).write_text(f"{stray.pid}\n")
+    said = Said()
+    final = run_scene(short_scene(), out, progress=said)
+    assert stray.wait(timeout=10) == -signal.SIGKILL
+    assert any("ended a stray LAMMPS" in line for line in said)
+    assert final["status"] == "complete" and not (out / LAMMPS_GROUP_FILE).exists()
+    for name in ("profiles.csv", "timeseries.csv"):
+        assert (out / name).read_text() == (reference / name).read_text()
+
+
+def test_a_run_that_does_not_fit_the_free_disk_is_refused_before_it_starts(tmp_path, monkeypatch):
+    from lammps_inputs import price
+
+    monkeypatch.setattr(price.shutil, "disk_usage", lambda path: shutil._ntuple_diskusage(10**9, 10**9, 1000))
+    with pytest.raises(price.DiskSpaceError, match="needs about .* GB of disk and 1e-06 GB are free"):
+        run_scene(short_scene(), tmp_path / "full", progress=Said())
+    assert not (tmp_path / "full" / "run.json").exists()  # nothing started
+
+
+def test_the_price_of_an_archived_run_is_an_upper_estimate_of_its_work():
+    """The price's atom-steps against what the archived r = 3 runs did (their LAMMPS loops)."""
+    from chute_core.scene import load_scene
+    from lammps_inputs.settings import load_dem_settings, scene_price
+    from tests.helpers import REPO
+
+    for name, scene_path in (("box-r3-lnb-f0.50-b12", "lateral/box-r3-lnb-f0.50-b12.yaml"),
+                             ("r3-lnb-f0.50-reduced", None)):
+        path = REPO / "workflow/scenes" / ("validation/" + scene_path if scene_path else f"paper/reduced/{name}.yaml")
+        scene = load_scene(path)
+        done = json.loads((REPO / "results/validation/dem" / name / "run.json").read_text())["atom_steps"]
+        estimate = scene_price(scene, load_dem_settings(scene)).atom_steps
+        assert done <= estimate <= 1.5 * done, (name, done, estimate)

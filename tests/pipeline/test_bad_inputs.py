@@ -7,6 +7,8 @@ pre-flight `python -m chute_workflow.check`, and a sample goes through the real
 from __future__ import annotations
 
 import copy
+import subprocess
+import sys
 
 import pytest
 import yaml
@@ -38,6 +40,23 @@ def changed(**changes) -> dict:
 
 
 SIGMOID = {"y0": 5, "width": 1, "f_bottom": 0, "f_top": 1}
+# Every count a scene sets, at an absurd value (an exponent typed wrong), alone and combined:
+# refused by the price of what it would allocate, write or run, before any of it exists.
+SIZE_CASES = [
+    ("size-t-end-1e9-model", changed(t_end=1e9, output_every=1, dem=DELETE), "continuum.memory_limit_gb"),
+    ("size-cells-1e7", changed(continuum={"cells": 10_000_000}, dem=DELETE), "continuum.memory_limit_gb"),
+    ("size-t-end-1e9-dem", changed(t_end=1e9, continuum=DELETE), "dem.max_cpu_hours"),
+    ("size-box-dem-cpu", changed(dem={"box": [150, 150]}, t_end=60000, continuum=DELETE), "dem.max_cpu_hours"),
+    ("size-spheres", changed(dem={"box": [6000, 6000]}, continuum=DELETE), "dem.box"),
+    ("size-output-every-tiny", changed(t_end=2e5, output_every=0.1, continuum=DELETE,
+                                       dem={"max_cpu_hours": 1e9}), "dem.max_disk_gb"),
+    ("size-lateral-dump", changed(t_end=1e6, continuum=DELETE, dem={"lateral_every": 0.1, "max_cpu_hours": 1e9}),
+     "dem.lateral_every"),
+    ("size-snapshots", changed(t_end=1e5, continuum=DELETE, dem={"snapshots_every": 0.01, "max_cpu_hours": 1e9}),
+     "dem.snapshots_every"),
+    ("size-everything", changed(t_end=1e9, output_every=0.1, continuum={"cells": 10_000_000},
+                                dem={"box": [150, 150], "lateral_every": 0.1}), "memory_limit_gb"),
+]
 # (id, scene mapping, the field the message must name)
 SCENE_CASES = [
     ("name-missing", changed(name=DELETE), "name"),
@@ -172,6 +191,13 @@ SCENE_CASES = [
     ("diffusion-too-late", changed(dem={"diffusion_from": 39}), "dem.diffusion_from"),
     ("diffusion-string", changed(dem={"diffusion_from": "late"}), "dem.diffusion_from"),
     ("neighbor-unknown", changed(dem={"neighbor": "nsq"}), "dem.neighbor"),
+    ("lateral-0", changed(dem={"lateral_every": 0}), "dem.lateral_every"),
+    ("lateral-not-multiple", changed(dem={"lateral_every": 0.05}), "dem.lateral_every"),
+    ("lateral-after-t-end", changed(dem={"lateral_every": 100}), "dem.lateral_every"),
+    ("lateral-one-species", changed(size_ratio=1.0, f_large=0.0, dem={"lateral_every": 1}), "dem.lateral_every"),
+    ("max-cpu-hours-0", changed(dem={"max_cpu_hours": 0}), "dem.max_cpu_hours"),
+    ("max-disk-string", changed(dem={"max_disk_gb": "lots"}), "dem.max_disk_gb"),
+    *SIZE_CASES,
     ("dem-unknown", changed(dem={"wall": True}), "dem.wall"),
     ("dem-typo", changed(dem={"boxx": [6, 6]}), "dem.boxx"),
     ("nothing-to-run", changed(continuum=DELETE, dem=DELETE), "neither 'dem' nor 'continuum'"),
@@ -216,6 +242,33 @@ def refusal(check, path, text: str, error=PlanError) -> str:
 def test_a_bad_scene_is_refused_naming_its_file_and_field(tmp_path, scene, field):
     message = refusal(check_scene_file, tmp_path / "bad.yaml", yaml.safe_dump(scene, sort_keys=False))
     assert field in message, message
+
+
+def test_absurd_sizes_are_refused_under_a_memory_cap(tmp_path):
+    """The size cases checked in a process of at most 1 GB of address space beyond what it has
+    loaded: a check that allocated in proportion to t_end or cells would die of MemoryError."""
+    files = []
+    for name, scene, field in SIZE_CASES:
+        path = tmp_path / f"{name}.yaml"
+        path.write_text(yaml.safe_dump(scene, sort_keys=False))
+        files.append((str(path), field))
+    program = f"""
+import resource, sys
+from chute_workflow.planning import PlanError, check_scene_file
+soft, hard = resource.getrlimit(resource.RLIMIT_AS)
+used = int(open('/proc/self/statm').read().split()[0]) * resource.getpagesize()
+resource.setrlimit(resource.RLIMIT_AS, (used + 2**30, hard))
+for path, field in {files!r}:
+    try:
+        check_scene_file(path)
+    except PlanError as error:
+        assert field in str(error), (path, str(error))
+    else:
+        sys.exit(f"{{path}} was accepted")
+print("all refused")
+"""
+    done = subprocess.run([sys.executable, "-c", program], capture_output=True, text=True, timeout=120, cwd=REPO)
+    assert done.returncode == 0 and "all refused" in done.stdout, done.stdout + done.stderr[-3000:]
 
 
 @pytest.mark.parametrize("text, words", [pytest.param(t, w, id=i) for i, t, w in TEXT_CASES])

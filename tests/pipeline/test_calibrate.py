@@ -175,3 +175,11 @@ def test_a_model_run_that_stops_short_scores_as_failed_not_as_a_shape_error(tmp_
     assert values.size == count
     assert float(np.sum(values ** 2)) == pytest.approx(2.0)  # FAILED_RESIDUAL^2, per species
     assert trace[0]["objective"] == pytest.approx(2.0)
+
+
+def test_the_model_pool_does_not_fork_a_threaded_process():
+    """fork copies the locks other threads hold (Snakemake runs threads); forkserver does not."""
+    from chute_workflow.model_pool import ModelPool
+
+    with ModelPool(2) as pool:
+        assert pool._pool._mp_context.get_start_method() == "forkserver"

@@ -365,6 +365,15 @@ properties:
           lateral_index.csv; unset: no dump) [(d/g)^1/2] (a multiple of 0.1, <= t_end)'
         type: number
         exclusiveMinimum: 0.0
+      max_cpu_hours:
+        description: refuse a scene whose DEM would take longer (priced from its numbers at 2 M atom-steps/s
+          per core, lammps_inputs/price.py) [CPU hours]
+        type: number
+        exclusiveMinimum: 0.0
+      max_disk_gb:
+        description: refuse a scene whose DEM outputs would take more disk (priced the same way) [GB]
+        type: number
+        exclusiveMinimum: 0.0
       neighbor:
         description: neighbour-list style; multi bins each species by its own cutoff
         enum:
