@@ -11,7 +11,7 @@ QUIET := $(if $(VERBOSE),,--quiet rules)
 # Rules call `python`, `lmp` and `snakemake` of the virtual environment, as if it were activated.
 export PATH := $(abspath $(VENV))/bin:$(PATH)
 
-.PHONY: run test report docs validation validation-docs bench
+.PHONY: run test report docs validation validation-docs bench screenshot
 
 $(VENV)/.installed: requirements.txt pyproject.toml
 	@echo "chute-seg: creating $(VENV) and installing the pinned dependencies (requirements.txt; LAMMPS, snakemake, scipy...): a few minutes, once"
@@ -29,7 +29,7 @@ run: $(VENV)/.installed
 # the README's default-run numbers and figures (docs/default_run/), from the default run's results
 docs: $(VENV)/.installed
 	$(CHECK)
-	$(VENV)/bin/snakemake --cores $(CORES) $(QUIET) docs
+	$(VENV)/bin/snakemake docs --cores $(CORES) $(QUIET)
 
 # The validation campaign from the committed DEM archive (README "Validation campaign"): the
 # box-size study first (its table widens the validation's DEM noise), then the validation, then
@@ -54,6 +54,12 @@ validation-docs: $(VENV)/.installed
 report: $(VENV)/.installed
 	$(CHECK)
 	$(VENV)/bin/snakemake --cores $(CORES) --report results/report/snakemake_report.html
+
+# The report as a browser draws it at 1280 px: NAME=default after `make run`, NAME=campaign after
+# `make validation` (docs/report/NAME.png; both runs write results/report/report.html).
+NAME ?= default
+screenshot:
+	python3 scripts/screenshot.py results/report/report.html docs/report/$(NAME).png
 
 test: $(VENV)/.installed
 	$(PY) -m pytest

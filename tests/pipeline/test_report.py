@@ -138,6 +138,16 @@ def test_default_run_page_is_made_from_its_table_alone(tmp_path):
     assert page == default_run_docs.render(table)  # the CSV round trip loses nothing shown
 
 
+def test_default_run_page_gives_each_dem_run_its_work_and_speed():
+    """A DEM wall time travels to another machine as work over speed: atom-steps, and atom-steps
+    per second per core over the LAMMPS loops (a run on 2 ranks counts 2 cores)."""
+    runs = {"mix": {"atom_steps": 3.0e9, "lammps_loop_s": 300.0, "mpi": 2, "threads": 1}}
+    table = default_run_docs.summary(metrics_frame(), {}, None, runs).set_index(["scene", "model"])
+    assert table.loc[("mix", "continuum"), "dem_atom_steps"] == pytest.approx(3.0)
+    assert table.loc[("mix", "continuum_oneway"), "dem_speed"] == pytest.approx(5.0)
+    assert pd.isna(table.loc[("mono", "continuum"), "dem_speed"])  # no record given
+
+
 def test_default_run_names_each_model_runs_closure_set_and_the_v_avg_error(tmp_path):
     """Per model run: the v_avg error, and from its run.json the closure set, form, constants,
     the scene's overrides and the calibration date; the page lists each set under the table."""

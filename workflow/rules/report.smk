@@ -105,6 +105,7 @@ if config["scenes"] == DEFAULT_SCENES:
             # each model run's record: the closure set it used
             runs=[f"{RESULTS}/{scene}/{source}/run.json" for scene in SCENES for source in PLAN.sources_of(scene)
                   if source != "dem"],
+            dem_runs=[dem_file(scene, "run.json") for scene in DEM_SCENES],
             figures=list(DOCS_FIGURES.values()),
         output:
             table=f"{DOCS}/summary.csv",

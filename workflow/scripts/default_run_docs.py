@@ -5,7 +5,7 @@
 writes into docs/default_run/:
     summary.csv   per scene and model: spheres, cells, errors against DEM with DEM's noise
                   (v_avg too: the monodisperse check), surface velocities at the end, wall
-                  times, and the closure set each model run used, with its form, constants and
+                  times, DEM work (atom-steps) and speed, and the closure set each model run used, with its form, constants and
                   calibration date, from its run.json (a committed snapshot of the results)
     summary.md    that table as markdown, made from summary.csv alone (`render`), so a test can
                   check the committed page against the committed numbers
@@ -38,6 +38,9 @@ COLUMNS = {  # summary.csv column -> (markdown heading, digits; None for text)
     "dem_surface_v_x": ("DEM surface v_x at t_end", 2),
     "model_surface_v_x": ("model surface v_x at t_end", 2),
     "dem_wall_s": ("DEM wall s", 0),
+    # what makes a DEM time travel: the work, and the speed this machine did it at
+    "dem_atom_steps": ("DEM work (1e9 atom-steps)", 2),
+    "dem_speed": ("DEM speed (M atom-steps/s per core)", 2),
     "continuum_wall_s": ("model wall s", 1),
     "closure_set": ("closure set", None),
     # the closure set's details: listed under the table, one line a set
@@ -51,8 +54,8 @@ NOTES = """Errors: ycom as RMS over DEM output times divided by the DEM layer he
 v_x profiles as RMS over DEM (t, y) bins (v_x divided by DEM's largest v_x). DEM noise is the
 window-to-window scatter of DEM in the same units (a lower bound). Surface v_x: the velocity of
 the highest bin at the last output time, in (g d)^1/2. Wall times: Snakemake's benchmark of
-each job on the machine that ran it. Empty: the scene has no such quantity (one species, no
-DEM)."""
+each job on the machine that ran it; DEM work and speed scale a DEM time to another machine (work
+over speed, per core). Empty: the scene has no such quantity (one species, no DEM)."""
 V_AVG_NOTE = """v_avg: the depth-averaged velocity, RMS over DEM output times divided by DEM's largest v_avg."""
 
 
@@ -86,10 +89,21 @@ def closure_columns(record: dict | None) -> dict:
             "calibration_date": (provenance.get("provenance") or {}).get("date")}
 
 
+def dem_work(record: dict | None) -> dict:
+    """A DEM run's atom-steps (in 1e9) and its speed in M atom-steps/s per
+    core over the LAMMPS loops: the wall time on another machine is the work over its speed."""
+    if not record or not record.get("atom_steps") or not record.get("lammps_loop_s"):
+        return {"dem_atom_steps": math.nan, "dem_speed": math.nan}
+    cores = int(record.get("mpi") or 1) * int(record.get("threads") or 1)
+    return {"dem_atom_steps": record["atom_steps"] / 1e9,
+            "dem_speed": record["atom_steps"] / (record["lammps_loop_s"] * cores) / 1e6}
+
+
 def summary(metrics: pd.DataFrame, surface: dict[tuple[str, str], float],
-            closures: dict[tuple[str, str], dict] | None = None) -> pd.DataFrame:
+            closures: dict[tuple[str, str], dict] | None = None, dem_runs: dict[str, dict] | None = None) -> pd.DataFrame:
     """One row per (scene, model) of metrics.csv; surface maps (scene, source) to surface v_x,
-    closures (scene, model) to the `closures` record of that model run's run.json."""
+    closures (scene, model) to the `closures` record of that model run's run.json, dem_runs a
+    scene to its DEM run.json."""
     rows = []
     for (scene, model), group in metrics.groupby(["scene", "model"], sort=False):
         by = group.set_index("quantity")
@@ -106,6 +120,7 @@ def summary(metrics: pd.DataFrame, surface: dict[tuple[str, str], float],
             "dem_surface_v_x": surface.get((scene, "dem"), math.nan),
             "model_surface_v_x": surface.get((scene, model), math.nan),
             "dem_wall_s": first.get("dem_wall_s"), "continuum_wall_s": first.get("continuum_wall_s"),
+            **dem_work((dem_runs or {}).get(scene)),
             **closure_columns((closures or {}).get((scene, model))),
         })
     return pd.DataFrame(rows, columns=list(COLUMNS))
@@ -172,7 +187,8 @@ def main(smk) -> None:
     for path in smk.input.runs:  # run.json of every model run
         path = Path(path)
         closures[(path.parent.parent.name, path.parent.name)] = json.loads(path.read_text()).get("closures")
-    table = summary(metrics, surface, closures)
+    dem_runs = {Path(path).parent.parent.name: json.loads(Path(path).read_text()) for path in smk.input.dem_runs}
+    table = summary(metrics, surface, closures, dem_runs)
     out = Path(smk.output.table)
     out.parent.mkdir(parents=True, exist_ok=True)
     replace(out, lambda p: table.to_csv(p, index=False, float_format="%.6g"))
