@@ -35,6 +35,7 @@ include: "workflow/rules/report.smk"
 include: "workflow/rules/validation.smk"
 include: "workflow/rules/sweep.smk"
 include: "workflow/rules/box_size.smk"
+include: "workflow/rules/lateral.smk"
 
 
 rule all:
@@ -43,6 +44,8 @@ rule all:
         PACKAGED_OUTPUTS,
         BOX_SIZE_OUTPUTS,
         SWEEP_OUTPUTS,
+        FRONT_OR_PERCOLATION,
+        LATERAL_STUDY_OUTPUTS,
     default_target: True
 
 

@@ -16,6 +16,7 @@ box_study:  # rule dem_box_size: results/box_study/r3/validation/dem_box_size.cs
     box-r3-lnb-f0.50-b30: 30
   reference: box-r3-lnb-f0.50-b30
   t_max: 300
+lateral_study: true  # rule lateral_study: results/box_study/r3/validation/lateral_study.csv
 results: results/box_study/r3  # beside the r = 1.5 study (results/box_study/validation)
 dem_archive: results/validation/dem
 dem_archive_only: true

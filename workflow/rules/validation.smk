@@ -82,6 +82,8 @@ if WRITES_CLOSURE_SET:
             CLOSURE_SET,
         log:
             f"{RESULTS}/validation/logs/package_closure_set.log",
+        conda:
+            "../../envs/continuum.yaml"
         # a command, not a run: block, which Snakemake executes in a second Snakemake process
         # that plans the calibration again (seen: it reran the 12-minute calibrate job)
         shell:
@@ -214,3 +216,35 @@ rule solids_fraction_check:
         "../../envs/continuum.yaml"
     script:
         "../scripts/solids_fraction_check.py"
+
+
+# When small spheres reach the base of each large-near-base mixture, DEM against the models:
+# the test of a mechanism the 1D flux lacks (percolation through the large layer).
+_LNB_MIXTURES = [n for n in MIXTURE_DEM_SCENES if SCENES[n]["continuum"] and SCENES[n]["dem_definition"]["initial"] == "lnb"]
+FRONT_OR_PERCOLATION = [f"{RESULTS}/validation/front_or_percolation.csv"] if CALIBRATION and _LNB_MIXTURES else []
+
+if FRONT_OR_PERCOLATION:
+
+    localrules:
+        front_or_percolation,
+
+    rule front_or_percolation:
+        input:
+            dem_profiles=[dem_file(n, "profiles.csv") for n in _LNB_MIXTURES],
+            model_profiles=[f"{RESULTS}/{n}/continuum/profiles.csv" for n in _LNB_MIXTURES],
+            alignment=[f"{RESULTS}/{n}/continuum/alignment.json" for n in _LNB_MIXTURES],
+            oneway_profiles=[f"{RESULTS}/{n}/continuum_oneway/profiles.csv" for n in _LNB_MIXTURES if n in ONE_WAY_SCENES],
+        output:
+            FRONT_OR_PERCOLATION[0],
+        params:
+            scenes=_LNB_MIXTURES,
+            roles=[scene_role(n) for n in _LNB_MIXTURES],
+            size_ratios=[SCENES[n]["size_ratio"] for n in _LNB_MIXTURES],
+            f_large=[SCENES[n]["dem_definition"]["f_large"] for n in _LNB_MIXTURES],
+            oneway=[f"{RESULTS}/{n}/continuum_oneway/profiles.csv" if n in ONE_WAY_SCENES else None for n in _LNB_MIXTURES],
+        log:
+            f"{RESULTS}/validation/logs/front_or_percolation.log",
+        conda:
+            "../../envs/continuum.yaml"
+        script:
+            "../scripts/front_or_percolation.py"

@@ -71,6 +71,13 @@ properties:
       t_max: {type: number, exclusiveMinimum: 0, description: "the common time all runs are read to"}
     required: [boxes, reference, t_max]
     additionalProperties: false
+  lateral_study:
+    description: >
+      rule lateral_study: per scene with dem.lateral_every, its lateral-structure index (early
+      and late) and, for a large-near-base start, when small spheres reached the base
+      (<results>/validation/lateral_study.csv)
+    type: boolean
+    default: false
   finite_size_table:
     description: >
       a committed box-size table (rule dem_box_size, results/box_study/validation/dem_box_size.csv):
