@@ -11,7 +11,7 @@ QUIET := $(if $(VERBOSE),,--quiet rules)
 # Rules call `python`, `lmp` and `snakemake` of the virtual environment, as if it were activated.
 export PATH := $(abspath $(VENV))/bin:$(PATH)
 
-.PHONY: run test report docs validation validation-docs bench screenshot
+.PHONY: run test report docs validation validation-docs lateral-docs bench screenshot
 
 $(VENV)/.installed: requirements.txt pyproject.toml
 	@echo "chute-seg: creating $(VENV) and installing the pinned dependencies (requirements.txt; LAMMPS, snakemake, scipy...): a few minutes, once"
@@ -50,6 +50,16 @@ VALIDATION_FIGURES := training_r1.5-lnb-f0.50_ycom:r1.5-lnb-f0.50-reduced/figure
 validation-docs: $(VENV)/.installed
 	$(PY) -m chute_workflow.tables
 	@for pair in $(VALIDATION_FIGURES); do cp results/$${pair#*:}.png docs/validation/$${pair%%:*}.png; done
+
+# Lateral structure and the r = 3 box study from the archive (docs/lateral_structure.md): its
+# tables, and each archived lateral run's maps and index figure copied into docs/lateral/.
+lateral-docs: $(VENV)/.installed
+	$(CHECK) workflow/config/dem_lateral.yaml
+	$(VENV)/bin/snakemake --cores $(CORES) $(QUIET) --configfile workflow/config/dem_lateral.yaml
+	@for figures in results/box_study/r3/*/figures; do scene=$$(basename $$(dirname $$figures)); \
+		for name in maps index; do [ ! -f $$figures/lateral_$$name.png ] || \
+			cp $$figures/lateral_$$name.png docs/lateral/$${scene}_$$name.png; done; done
+	$(PY) -m chute_workflow.tables
 
 report: $(VENV)/.installed
 	$(CHECK)

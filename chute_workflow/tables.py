@@ -31,6 +31,9 @@ SOLIDS_TABLE = VALIDATION / "solids_fraction_check.csv"
 CALIBRATION = VALIDATION / "calibration.yaml"
 CLOSURE_SET = ROOT / "continuum/closure_sets/calibrated.yaml"
 BOX_TABLE = ROOT / "results/box_study/validation/dem_box_size.csv"
+LATERAL_TABLE = ROOT / "results/box_study/r3/validation/lateral_study.csv"
+LATERAL_SCENES = ROOT / "workflow/scenes/validation/lateral"
+PERCOLATION_TABLE = VALIDATION / "front_or_percolation.csv"
 BENCHMARKS = ROOT / "results/benchmarks"
 FIRST_CAMPAIGN = VALIDATION / "first_campaign"
 FLOWING = ("steady", "transient")  # the model statuses of a layer that flows
@@ -551,6 +554,70 @@ def stability_row_markdown(cases: pd.DataFrame) -> str:
         "| `python benchmarks/stability.py`; table in `continuum/README.md` |"])
 
 
+def _t(value) -> str:
+    return "never" if pd.isna(value) else f"{value:.0f}"
+
+
+def _ratio_range(values) -> str:
+    values = [v for v in values if not pd.isna(v)]
+    return _range(values, ".1f") if values else "-"
+
+
+def percolation_markdown(table: pd.DataFrame) -> str:
+    """When small spheres reach the base of each LNB mixture, DEM against the models
+    (results/validation/front_or_percolation.csv), and what the ratios say by size ratio."""
+    table = table.sort_values(["size_ratio", "f_large", "scene"])
+    has_oneway = "oneway_t_base" in table
+    lines = ["| scene | r | f_L^T | role | DEM t_base | model t_base (two-way) | model / DEM"
+             + (" | one-way t_base | one-way / DEM" if has_oneway else "") + " | f_L of the base at DEM's t_end, DEM / model |",
+             "|---|---|---|---|---|---|---" + ("|---|---" if has_oneway else "") + "|---|"]
+    for _, row in table.iterrows():
+        cells = [f"`{row['scene']}`", f"{row['size_ratio']:g}", f"{row['f_large']:g}", row["role"].replace("_", " "),
+                 _t(row["dem_t_base"]), _t(row["model_t_base"]), _num(row["model_t_base_over_dem"], 1)]
+        if has_oneway:
+            cells += [_t(row.get("oneway_t_base")), _num(row.get("oneway_t_base_over_dem"), 1)]
+        cells.append(f"{_num(row['dem_f_L_base_at_t_end'], 2)} / {_num(row['model_f_L_base_at_dem_t_end'], 2)}")
+        lines.append("| " + " | ".join(cells) + " |")
+    reached = table[table["dem_t_base"].notna()]
+    text = []
+    for label, part in (("r <= 2", reached[reached["size_ratio"] <= SMALL_R]),
+                        ("r = 2.25 to 3", reached[reached["size_ratio"] > SMALL_R])):
+        if part.empty:
+            continue
+        late = part["model_t_base"].isna().sum()
+        text.append(f"{label}: in {_count(len(part), 'scene')} whose DEM base filled with small spheres, the two-way "
+                    f"model's took {_ratio_range(part['model_t_base_over_dem'])} times as long"
+                    + (f" (and did not within DEM's run in {in_words(int(late))})" if late else ""))
+    return "\n".join(lines) + "\n\n" + _wrap("; ".join(text) + ".") if text else "\n".join(lines)
+
+
+def lateral_markdown(study: pd.DataFrame) -> str:
+    """The lateral-structure index of each run with a lateral dump (lateral_study.csv)."""
+    lines = ["| run | r | start | box (d / d_L) | index at the tilt | index, t <= 100: median (95 %) | index, t > 100: "
+             "median | slabs across the flow, t <= 100: median (95 %) | small spheres at the base (t_base) |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    for _, row in study.sort_values(["initial", "size_ratio", "box", "scene"]).iterrows():
+        t_base = _t(row["dem_t_base"]) if "dem_t_base" in row and row["initial"] == "lnb" else "-"
+        lines.append(f"| `{row['scene']}` | {row['size_ratio']:g} | {row['initial'].upper()} | {row['box']:g} / "
+                     f"{row['box'] / row['size_ratio']:.1f} | {row['index_t0']:.2f} | {row['index_early_median']:.2f} "
+                     f"({row['index_early_p95']:.2f}) | {_num(row['index_late_median'], 2)} | "
+                     f"{row['index_span_early_median']:.2f} ({row['index_span_early_p95']:.2f}) | {t_base} |")
+    return "\n".join(lines)
+
+
+def lateral_status_markdown(scene_folder: Path, archive: Path) -> str:
+    """Which runs of the lateral study are archived, and which are still to run (or running)."""
+    done, waiting = [], []
+    for path in sorted(scene_folder.glob("*.yaml")):
+        name = path.stem
+        (done if (archive / name / "lateral_index.csv").is_file() else waiting).append(f"`{name}`")
+    text = f"Archived: {_and(done) if done else 'none yet'}."
+    if waiting:
+        text += (f" Not yet archived: {_and(waiting)} (run in the background with `scripts/dem_queue.sh "
+                 "workflow/config/dem_lateral.yaml 2 SCENE...`, resumable from their restart files).")
+    return _wrap(text)
+
+
 def _yaml(path: Path) -> dict:
     return yaml.safe_load(path.read_text())
 
@@ -582,6 +649,11 @@ BLOCKS = {
         "error-table": lambda: error_table_markdown(pd.read_csv(BENCHMARKS / "continuum_error_vs_runtime.csv")),
         "stability-table": lambda: stability_table_markdown(pd.read_csv(BENCHMARKS / "stability.csv")),
         "stability-summary": lambda: stability_summary_markdown(pd.read_csv(BENCHMARKS / "stability.csv")),
+    },
+    "docs/lateral_structure.md": {
+        "lateral-status": lambda: lateral_status_markdown(LATERAL_SCENES, VALIDATION / "dem"),
+        "lateral-table": lambda: lateral_markdown(pd.read_csv(LATERAL_TABLE)),
+        "percolation-table": lambda: percolation_markdown(pd.read_csv(PERCOLATION_TABLE)),
     },
     "docs/model.md": {
         "measured-values": lambda: measured_values_markdown(_yaml(CLOSURE_SET), pd.read_csv(RHEOLOGY_TABLE)),
