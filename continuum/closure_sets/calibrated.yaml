@@ -139,5 +139,5 @@ provenance:
       std_error: 0.00121491
       n_points: 86
       angles_deg: 22 23 24 25 26 27 28
-  date: '2026-12-21T14:58:54Z'
-  commit: da368cfded55c7e8588dbbeabd92bd1b85f98630-dirty
+  date: '2026-12-17T03:06:46Z'
+  commit: 5c7493eef5f30ced28b267ba37c8659578cfc56b-dirty

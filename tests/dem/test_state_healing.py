@@ -133,10 +133,17 @@ def test_lammps_dies_with_a_runner_killed_outright_and_the_rerun_completes(refer
     scene_file.write_text(yaml.safe_dump(short_scene()))
     runner = subprocess.Popen([sys.executable, "-m", "lammps_inputs", "run", str(scene_file), "--out", str(out)],
                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    deadline = time.monotonic() + 60
-    while not (out / LAMMPS_GROUP_FILE).is_file() and time.monotonic() < deadline:
+    # the flow stage running (its first restart written, its LAMMPS recorded): not between stages
+    deadline = time.monotonic() + 120
+    group = None
+    while group is None and time.monotonic() < deadline:
+        try:
+            if flow_restarts(out):
+                group = int((out / LAMMPS_GROUP_FILE).read_text())
+        except (OSError, ValueError):
+            pass
         time.sleep(0.05)
-    group = int((out / LAMMPS_GROUP_FILE).read_text())
+    assert group is not None, "the flow stage never started"
     runner.kill()
     runner.wait()
     gone_by = time.monotonic() + 10

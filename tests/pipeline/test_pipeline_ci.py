@@ -44,7 +44,8 @@ def test_console_shows_progress_and_the_summary(pipeline):
     console = stdout + stderr
     eta = r"ETA (\d\d:\d\d:\d\d|\?)"
     dem = re.findall(rf"^ci-\S+ DEM \w+: t = \S+ / \S+ \([\d.]+%\), \S+ time units/s, {eta}$", console, re.M)
-    model = re.findall(rf"^ci-\S+ continuum(?:_oneway)?: t = \S+ / \S+ \([\d.]+%\), \S+ time units/s, {eta}, "
+    # a rate and ETA only once the job has run 5 s (the CI model runs may finish sooner)
+    model = re.findall(rf"^ci-\S+ continuum(?:_oneway)?: t = \S+ / \S+ \([\d.]+%\), (?:\S+ time units/s, {eta}, )?"
                        r"[\d.]+ s so far$", console, re.M)
     assert dem and model, console[-4000:]
     summary = stdout[stdout.index("scene  "):] if "scene  " in stdout else ""
